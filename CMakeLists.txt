@@ -1,0 +1,83 @@
+# mcsda: Monte Carlo Search with Data Aggregation for B-Human-style SPL code.
+# Three rings, each its own target (see Docs/Architecture.md):
+#   mcsda_plugin  ring 1, files a team copies into its B-Human 2021 tree (C++17, host API + Eigen only)
+#   mcsda_host    ring 2, our implementation of the B-Human 2021 API plus baseline behaviour
+#   mcsda_tools   ring 3, everything around it (simulation, learning, rendering, command line)
+cmake_minimum_required(VERSION 3.25)
+project(mcsda VERSION 0.1 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+option(MCSDA_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The B-Human 2021 API as seen by every ring: include root Src/, Eigen, and the forced
+# include of the precompiled header, exactly as B-Human's own build does it.
+add_library(mcsda_api INTERFACE)
+target_include_directories(mcsda_api INTERFACE ${CMAKE_SOURCE_DIR}/Src)
+target_link_libraries(mcsda_api INTERFACE Eigen3::Eigen)
+target_compile_definitions(mcsda_api INTERFACE LINUX TARGET_SIM
+  "EIGEN_MATRIXBASE_PLUGIN=\"Tools/Math/EigenMatrixBaseExtensions.h\""
+  "EIGEN_MATRIX_PLUGIN=\"Tools/Math/EigenMatrixExtensions.h\"")
+target_compile_options(mcsda_api INTERFACE -include Tools/Precompiled/BHumanPch.h)
+
+# Ring 1: the plugin files are listed in Make/pluginFiles.txt (also used by Make/install-plugin).
+file(STRINGS ${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt MCSDA_PLUGIN_FILES REGEX "^Src/")
+set(MCSDA_PLUGIN_SOURCES)
+foreach(f IN LISTS MCSDA_PLUGIN_FILES)
+  if(f MATCHES "\\.cpp$")
+    list(APPEND MCSDA_PLUGIN_SOURCES ${CMAKE_SOURCE_DIR}/${f})
+  endif()
+endforeach()
+list(TRANSFORM MCSDA_PLUGIN_FILES PREPEND ${CMAKE_SOURCE_DIR}/ OUTPUT_VARIABLE MCSDA_PLUGIN_PATHS)
+
+# Ring 2: the host API and baseline behaviour; everything under Src/ that is neither plugin nor tools.
+file(GLOB_RECURSE MCSDA_HOST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/Src/Platform/*.cpp
+  ${CMAKE_SOURCE_DIR}/Src/Tools/*.cpp
+  ${CMAKE_SOURCE_DIR}/Src/Representations/*.cpp
+  ${CMAKE_SOURCE_DIR}/Src/Modules/*.cpp)
+if(MCSDA_PLUGIN_PATHS)
+  list(REMOVE_ITEM MCSDA_HOST_SOURCES ${MCSDA_PLUGIN_PATHS})
+endif()
+add_library(mcsda_host OBJECT ${MCSDA_HOST_SOURCES})
+target_link_libraries(mcsda_host PUBLIC mcsda_api)
+
+# The plugin links nothing but the host API (and through it Eigen and the standard library).
+add_library(mcsda_plugin OBJECT ${MCSDA_PLUGIN_SOURCES} ${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt)
+target_link_libraries(mcsda_plugin PUBLIC mcsda_api)
+set_target_properties(mcsda_plugin PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+# The build fails when a plugin file includes anything beyond host API, Eigen and std.
+add_custom_target(mcsda_plugin_include_check ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DMANIFEST=${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt
+          -P ${CMAKE_SOURCE_DIR}/Make/checkPluginIncludes.cmake
+  COMMENT "Checking that plugin files include only the host API, Eigen and the standard library"
+  VERBATIM)
+add_dependencies(mcsda_plugin mcsda_plugin_include_check)
+
+# Ring 3: tools.
+file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/Src/Simulation/*.cpp
+  ${CMAKE_SOURCE_DIR}/Src/Learning/*.cpp
+  ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp
+  ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/*.cpp)
+add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
+target_link_libraries(mcsda_tools PUBLIC mcsda_api)
+target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+
+add_executable(mcsda ${CMAKE_SOURCE_DIR}/Src/Apps/mcsda/Main.cpp)
+target_link_libraries(mcsda PRIVATE mcsda_tools mcsda_host mcsda_plugin)
+
+if(MCSDA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(Tests)
+endif()

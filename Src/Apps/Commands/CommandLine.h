@@ -1,0 +1,46 @@
+/**
+ * @file Apps/Commands/CommandLine.h
+ *
+ * The sub-commands of the mcsda command line. Each command registers itself with
+ * MCSDA_COMMAND in its own .cpp file; Main.cpp dispatches by name.
+ */
+
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace CommandLine
+{
+  /** A command gets its arguments (without its name) and returns the process exit code. */
+  using Run = int (*)(const std::vector<std::string>& arguments);
+
+  struct Command
+  {
+    const char* name;
+    const char* summary; /**< One line for the overview. */
+    const char* usage; /**< The --help text. */
+    Run run;
+  };
+
+  /** All registered commands, in registration order. */
+  std::vector<const Command*>& commands();
+
+  struct Registration
+  {
+    Registration(const Command& command) { commands().push_back(&command); }
+  };
+
+  /** Exit code for bad input (malformed files, unknown options). */
+  constexpr int badInput = 2;
+
+  /** The configuration folder: the given one, else ./Config, else the source tree's Config. */
+  std::string configDirectory(const std::string& given);
+
+  /** Whether arguments contain -h or --help. */
+  bool wantsHelp(const std::vector<std::string>& arguments);
+}
+
+#define MCSDA_COMMAND(variable, name, summary, usage, run) \
+  static const CommandLine::Command variable##Command = {name, summary, usage, run}; \
+  static CommandLine::Registration variable##Registration(variable##Command)

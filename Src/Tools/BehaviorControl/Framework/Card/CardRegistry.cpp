@@ -1,0 +1,68 @@
+/**
+ * @file Tools/BehaviorControl/Framework/Card/CardRegistry.cpp
+ *
+ * Implementation of the card registry and CardBase::call().
+ */
+
+#include "CardRegistryBase.h"
+
+void CardBase::call()
+{
+  CardRegistryBase& r = *registry;
+  if(lastFrame == 0 || lastFrame + 1 < r.frame)
+    reset();
+  lastFrame = r.frame;
+  r.activations.push_back({cardName, r.depth, nullptr});
+  ++r.depth;
+  execute();
+  --r.depth;
+}
+
+void CardBase::setCardState(const char* state)
+{
+  for(auto i = registry->activations.rbegin(); i != registry->activations.rend(); ++i)
+    if(i->card == cardName)
+    {
+      i->state = state;
+      return;
+    }
+}
+
+unsigned CardBase::getCurrentFrameTime() const
+{
+  return registry->currentFrameTime;
+}
+
+void CardRegistryBase::createCards(const std::vector<const CardDescriptor*>& descriptors)
+{
+  for(const CardDescriptor* descriptor : descriptors)
+  {
+    cards.emplace_back(descriptor->create());
+    cards.back()->registry = this;
+  }
+}
+
+CardBase* CardRegistryBase::getCard(const std::string& name) const
+{
+  for(const auto& card : cards)
+    if(name == card->cardName)
+      return card.get();
+  return nullptr;
+}
+
+void CardRegistryBase::preProcess(unsigned time)
+{
+  ++frame;
+  currentFrameTime = time;
+  activations.clear();
+  depth = 0;
+  for(auto& card : cards)
+    card->preProcess();
+}
+
+void CardRegistryBase::postProcess()
+{
+  for(auto& card : cards)
+    card->postProcess();
+}
+

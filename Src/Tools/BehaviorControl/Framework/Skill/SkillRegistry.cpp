@@ -1,0 +1,119 @@
+/**
+ * @file Tools/BehaviorControl/Framework/Skill/SkillRegistry.cpp
+ *
+ * Creation and linking of skill implementations.
+ */
+
+#include "SkillRegistryBase.h"
+#include <stdexcept>
+
+thread_local SkillRegistry* SkillRegistry::theInstance = nullptr;
+
+bool SkillInterfaceBase::needsReset() const
+{
+  return lastFrame == 0 || lastFrame + 1 < registry.frame;
+}
+
+void SkillInterfaceBase::markExecuted()
+{
+  lastFrame = registry.frame;
+}
+
+std::vector<const SkillImplementationDescriptor*>& SkillImplementationDescriptor::all()
+{
+  static std::vector<const SkillImplementationDescriptor*> descriptors;
+  return descriptors;
+}
+
+SkillImplementationRegistration::SkillImplementationRegistration(const SkillImplementationDescriptor& descriptor)
+{
+  SkillImplementationDescriptor::all().push_back(&descriptor);
+}
+
+SkillRegistry::SkillRegistry(const std::map<std::string, std::string>& chosenImplementations, const std::string& source)
+{
+  Scope scope(*this);
+  std::map<std::string, std::vector<std::pair<std::string, SkillImplementationBase*>>> candidates;
+  for(const SkillImplementationDescriptor* descriptor : SkillImplementationDescriptor::all())
+  {
+    implementations.emplace_back(descriptor->create());
+    std::vector<SkillImplementsEntry> skills;
+    descriptor->getImplements(skills);
+    for(const SkillImplementsEntry& entry : skills)
+      candidates[entry.skill].emplace_back(descriptor->name, implementations.back().get());
+  }
+  for(const auto& [skill, implementation] : chosenImplementations)
+  {
+    const auto c = candidates.find(skill);
+    if(c == candidates.end())
+      throw std::runtime_error(source + ": skill '" + skill + "' has no implementation");
+    if(c->second.size() == 1)
+      throw std::runtime_error(source + ": skill '" + skill + "' has only one implementation; it must not be listed");
+    bool found = false;
+    for(const auto& [name, instance] : c->second)
+      if(name == implementation)
+      {
+        implementationOf[skill] = instance;
+        found = true;
+      }
+    if(!found)
+      throw std::runtime_error(source + ": '" + implementation + "' does not implement skill '" + skill + "'");
+  }
+  for(const auto& [skill, list] : candidates)
+  {
+    if(list.size() == 1)
+      implementationOf[skill] = list.front().second;
+    else if(!implementationOf.count(skill))
+    {
+      std::string names;
+      for(const auto& entry : list)
+        names += (names.empty() ? "" : ", ") + entry.first;
+      throw std::runtime_error(source + ": skill '" + skill + "' has several implementations (" + names + "); choose one in skillImplementations");
+    }
+  }
+  for(auto& [name, skill] : interfaces)
+    linkInterface(*skill);
+}
+
+SkillRegistry::~SkillRegistry()
+{
+  // Implementations hold references to interfaces: destroy them first.
+  implementations.clear();
+}
+
+void SkillRegistry::linkInterface(SkillInterfaceBase& skill)
+{
+  const auto i = implementationOf.find(skill.skillName);
+  if(i != implementationOf.end() && !skill.link(*i->second))
+    throw std::logic_error("skill implementation " + std::string(i->second->implementationName) + " does not match skill " + skill.skillName);
+}
+
+void SkillRegistry::checkImplemented() const
+{
+  std::string missing;
+  for(const auto& [name, skill] : interfaces)
+    if(!skill->hasImplementation())
+      missing += (missing.empty() ? "" : ", ") + name;
+  if(!missing.empty())
+    throw std::runtime_error("skills called but not implemented: " + missing);
+}
+
+void SkillRegistry::preProcess(unsigned time)
+{
+  ++frame;
+  currentFrameTime = time;
+  for(auto& implementation : implementations)
+    implementation->preProcess();
+}
+
+void SkillRegistry::postProcess()
+{
+  for(auto& implementation : implementations)
+    implementation->postProcess();
+}
+
+void SkillRegistry::collectInfo(std::vector<ModuleBase::Info>& info)
+{
+  for(const SkillImplementationDescriptor* descriptor : SkillImplementationDescriptor::all())
+    descriptor->getInfo(info);
+}

@@ -1,0 +1,323 @@
+/**
+ * @file Tools/Streams/InStreams.cpp
+ *
+ * Implementation of the strict .cfg input streams.
+ */
+
+#include "InStreams.h"
+#include "Platform/File.h"
+#include "Tools/Math/Constants.h"
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+InMap::InMap(std::unique_ptr<SimpleMap> map)
+{
+  setMap(std::move(map));
+}
+
+void InMap::setMap(std::unique_ptr<SimpleMap> newMap)
+{
+  map = std::move(newMap);
+  values.clear();
+  records.clear();
+  errors.clear();
+  depth = 0;
+  values.push_back({&map->root(), ""});
+}
+
+void InMap::error(int line, const std::string& message)
+{
+  const std::string attribute = path();
+  errors.push_back(map->fileName() + ":" + std::to_string(line) + ": " + (attribute.empty() ? "" : "attribute '" + attribute + "': ") + message);
+}
+
+void InMap::reportError(const std::string& message)
+{
+  const SimpleMap::Value* value = values.empty() ? nullptr : values.back().value;
+  error(value ? value->line : 1, message);
+}
+
+std::string InMap::path() const
+{
+  std::string result;
+  for(const Frame& frame : values)
+    if(!frame.name.empty())
+      result += (result.empty() || frame.name[0] == '[' ? "" : ".") + frame.name;
+  return result;
+}
+
+void InMap::beginRecord()
+{
+  const SimpleMap::Value* value = values.back().value;
+  if(value && value->kind != SimpleMap::Value::record)
+  {
+    error(value->line, std::string("expected a record {...}, found ") + value->kindName());
+    value = nullptr;
+  }
+  records.push_back({value, std::vector<bool>(value ? value->fields.size() : 0, false)});
+  ++depth;
+}
+
+void InMap::endRecord()
+{
+  const RecordFrame& frame = records.back();
+  if(frame.record)
+    for(std::size_t i = 0; i < frame.used.size(); ++i)
+      if(!frame.used[i])
+      {
+        values.push_back({nullptr, frame.record->fields[i].first});
+        errors.push_back(map->fileName() + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + path() + "'");
+        values.pop_back();
+      }
+  records.pop_back();
+  if(--depth == 0 && !errors.empty())
+  {
+    std::string message;
+    for(const std::string& e : errors)
+      message += (message.empty() ? "" : "\n") + e;
+    throw ConfigError(message);
+  }
+}
+
+bool InMap::beginField(const char* name)
+{
+  RecordFrame& frame = records.back();
+  if(!frame.record)
+  {
+    values.push_back({nullptr, name});
+    return false;
+  }
+  for(std::size_t i = 0; i < frame.record->fields.size(); ++i)
+    if(frame.record->fields[i].first == name)
+    {
+      frame.used[i] = true;
+      values.push_back({frame.record->fields[i].second.get(), name});
+      return true;
+    }
+  values.push_back({nullptr, name});
+  errors.push_back(map->fileName() + ":" + std::to_string(frame.record->line) + ": missing attribute '" + path() + "'");
+  return false;
+}
+
+void InMap::endField()
+{
+  values.pop_back();
+}
+
+std::size_t InMap::beginArray()
+{
+  const SimpleMap::Value* value = values.back().value;
+  if(!value)
+    return 0;
+  if(value->kind != SimpleMap::Value::array)
+  {
+    error(value->line, std::string("expected an array [...], found ") + value->kindName());
+    values.back().value = nullptr;
+    return 0;
+  }
+  return value->elements.size();
+}
+
+void InMap::beginElement(std::size_t index)
+{
+  const SimpleMap::Value* array = values.back().value;
+  values.push_back({array && index < array->elements.size() ? array->elements[index].get() : nullptr, "[" + std::to_string(index) + "]"});
+}
+
+void InMap::endElement()
+{
+  values.pop_back();
+}
+
+void InMap::endArray() {}
+
+const SimpleMap::Value* InMap::literal(const char* expected)
+{
+  const SimpleMap::Value* value = values.back().value;
+  if(value && value->kind != SimpleMap::Value::literal)
+  {
+    error(value->line, std::string("expected ") + expected + ", found " + value->kindName());
+    return nullptr;
+  }
+  return value;
+}
+
+bool InMap::parseNumber(const std::string& text, double& value)
+{
+  if(text.empty())
+    return false;
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  if(end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value))
+    return true;
+  return resolveSymbol(text, value);
+}
+
+void InMap::readBool(bool& value)
+{
+  if(const SimpleMap::Value* v = literal("true or false"))
+  {
+    if(v->text == "true" || v->text == "1")
+      value = true;
+    else if(v->text == "false" || v->text == "0")
+      value = false;
+    else
+      error(v->line, "'" + v->text + "' is not a bool (expected true or false)");
+  }
+}
+
+void InMap::readInteger(long long& value, long long min, long long max)
+{
+  if(const SimpleMap::Value* v = literal("an integer"))
+  {
+    errno = 0;
+    char* end = nullptr;
+    const long long result = std::strtoll(v->text.c_str(), &end, 10);
+    double symbolic = 0.;
+    if(end != v->text.c_str() + v->text.size() || v->text.empty())
+    {
+      if(resolveSymbol(v->text, symbolic) && symbolic == std::floor(symbolic) && symbolic >= static_cast<double>(min) && symbolic <= static_cast<double>(max))
+        value = static_cast<long long>(symbolic);
+      else
+      {
+        error(v->line, "'" + v->text + "' is not an integer");
+        return;
+      }
+    }
+    else if(errno == ERANGE || result < min || result > max)
+    {
+      error(v->line, "'" + v->text + "' is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      return;
+    }
+    else
+      value = result;
+    numberRead(static_cast<double>(value));
+  }
+}
+
+void InMap::readUnsigned(unsigned long long& value, unsigned long long max)
+{
+  if(const SimpleMap::Value* v = literal("an unsigned integer"))
+  {
+    errno = 0;
+    char* end = nullptr;
+    const bool digits = !v->text.empty() && std::isdigit(static_cast<unsigned char>(v->text[0]));
+    const unsigned long long result = std::strtoull(v->text.c_str(), &end, 10);
+    if(!digits || end != v->text.c_str() + v->text.size())
+      error(v->line, "'" + v->text + "' is not an unsigned integer");
+    else if(errno == ERANGE || result > max)
+      error(v->line, "'" + v->text + "' is out of range [0, " + std::to_string(max) + "]");
+    else
+    {
+      value = result;
+      numberRead(static_cast<double>(value));
+    }
+  }
+}
+
+void InMap::readFloat(double& value)
+{
+  if(const SimpleMap::Value* v = literal("a number"))
+  {
+    if(parseNumber(v->text, value))
+      numberRead(value);
+    else
+      error(v->line, "'" + v->text + "' is not a number");
+  }
+}
+
+void InMap::readAngle(float& value)
+{
+  if(const SimpleMap::Value* v = literal("an angle"))
+  {
+    std::string text = v->text;
+    double factor = 1.;
+    auto endsWith = [&text](const std::string& suffix)
+    {
+      return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if(endsWith("deg"))
+    {
+      factor = pi / 180.;
+      text.resize(text.size() - 3);
+    }
+    else if(endsWith("\xc2\xb0"))
+    {
+      factor = pi / 180.;
+      text.resize(text.size() - 2);
+    }
+    else if(endsWith("rad"))
+      text.resize(text.size() - 3);
+    else if(endsWith("pi"))
+    {
+      factor = pi;
+      text.resize(text.size() - 2);
+    }
+    while(!text.empty() && (text.back() == ' ' || text.back() == '\t'))
+      text.pop_back();
+    double number = 0.;
+    if(parseNumber(text, number))
+    {
+      value = static_cast<float>(number * factor);
+      numberRead(value);
+    }
+    else
+      error(v->line, "'" + v->text + "' is not an angle (a number with optional suffix deg, rad or pi)");
+  }
+}
+
+void InMap::readString(std::string& value)
+{
+  if(const SimpleMap::Value* v = literal("a string"))
+    value = v->text;
+}
+
+void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
+{
+  if(const SimpleMap::Value* v = literal("an enum value"))
+  {
+    int result = descriptor.valueOf(v->text);
+    // Values without a name (such as numOfXs) are written as numbers, so they are read as numbers too.
+    if(result < 0 && !v->text.empty() && v->text.size() <= 3 && v->text.find_first_not_of("0123456789") == std::string::npos && std::stoi(v->text) <= 255)
+      result = std::stoi(v->text);
+    if(result < 0)
+      error(v->line, "'" + v->text + "' is not a value of " + descriptor.typeName + " (expected one of: " + descriptor.listOfNames() + ")");
+    else
+      value = result;
+  }
+}
+
+InMapFile::InMapFile(const std::string& fileName)
+{
+  std::string text;
+  fileExists = File::readText(fileName, text);
+  setMap(std::make_unique<SimpleMap>(fileExists ? text : std::string(), fileName));
+}
+
+InMapString::InMapString(const std::string& text, const std::string& name) :
+  InMap(std::make_unique<SimpleMap>(text, name))
+{}
+
+bool InSymbolicMapFile::resolveSymbol(const std::string& text, double& value)
+{
+  const bool negative = !text.empty() && text[0] == '-';
+  std::string name = text.substr(negative ? 1 : 0);
+  while(!name.empty() && name[0] == ' ')
+    name.erase(0, 1);
+  const auto i = symbols.find(name);
+  if(i == symbols.end())
+    return false;
+  value = negative ? -i->second : i->second;
+  return true;
+}
+
+void InSymbolicMapFile::numberRead(double value)
+{
+  // Symbols are the top-level attributes, addressed by their plain names.
+  const std::string attribute = path();
+  if(!attribute.empty() && attribute.find('.') == std::string::npos && attribute.find('[') == std::string::npos)
+    symbols[attribute] = value;
+}

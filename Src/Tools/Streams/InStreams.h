@@ -1,0 +1,111 @@
+/**
+ * @file Tools/Streams/InStreams.h
+ *
+ * Input streams over .cfg text: InMapFile (a file), InMapString (text in memory) and
+ * InSymbolicMapFile (numbers may name earlier attributes, as fieldDimensions.cfg does).
+ * Reading is strict: a missing or unknown attribute, a value of the wrong type, an unknown enum
+ * name or a number out of range is an error. All errors of one read are collected, and the read
+ * throws a ConfigError whose text has one "file:line: message" line per error.
+ */
+
+#pragma once
+
+#include "Tools/Streams/InOut.h"
+#include "Tools/Streams/SimpleMap.h"
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+class InMap : public In
+{
+public:
+  /** The errors found so far (each "file:line: message"). */
+  const std::vector<std::string>& getErrors() const { return errors; }
+
+  void beginRecord() override;
+  void endRecord() override;
+  bool beginField(const char* name) override;
+  void endField() override;
+  std::size_t beginArray() override;
+  void beginElement(std::size_t index) override;
+  void endElement() override;
+  void endArray() override;
+  void readBool(bool& value) override;
+  void readInteger(long long& value, long long min, long long max) override;
+  void readUnsigned(unsigned long long& value, unsigned long long max) override;
+  void readFloat(double& value) override;
+  void readAngle(float& value) override;
+  void readString(std::string& value) override;
+  void readEnum(int& value, const EnumDescriptor& descriptor) override;
+  void reportError(const std::string& message) override;
+
+protected:
+  explicit InMap(std::unique_ptr<SimpleMap> map);
+  InMap() = default;
+  void setMap(std::unique_ptr<SimpleMap> map);
+
+  /** The literal at the top of the stack, or nullptr (after reporting an error if it is not a literal). */
+  const SimpleMap::Value* literal(const char* expected);
+  void error(int line, const std::string& message);
+  std::string path() const;
+  /** Parses a number, or resolves it as a symbol. */
+  bool parseNumber(const std::string& text, double& value);
+  /** A subclass may give names to numbers. */
+  virtual bool resolveSymbol(const std::string&, double&) { return false; }
+  /** Called with every number read. */
+  virtual void numberRead(double) {}
+
+  std::unique_ptr<SimpleMap> map;
+
+private:
+  struct Frame
+  {
+    const SimpleMap::Value* value; /**< The value selected (nullptr: missing or invalid). */
+    std::string name; /**< Attribute name or "[i]". */
+  };
+  struct RecordFrame
+  {
+    const SimpleMap::Value* record; /**< nullptr: the record is invalid, nothing is reported inside. */
+    std::vector<bool> used;
+  };
+  std::vector<Frame> values;
+  std::vector<RecordFrame> records;
+  std::vector<std::string> errors;
+  int depth = 0;
+};
+
+/** Reads a .cfg file. A file that cannot be opened makes exists() false; a syntax error throws. */
+class InMapFile : public InMap
+{
+public:
+  explicit InMapFile(const std::string& fileName);
+  bool exists() const { return fileExists; }
+
+private:
+  bool fileExists = false;
+};
+
+/** Reads .cfg text from memory; name is used in error messages. */
+class InMapString : public InMap
+{
+public:
+  InMapString(const std::string& text, const std::string& name = "string");
+};
+
+/**
+ * Reads a .cfg file in which numbers may be written as the name of an attribute read before,
+ * optionally negated (xPosOwnGoal = -xPosOpponentGoal;), as B-Human's fieldDimensions.cfg does.
+ */
+class InSymbolicMapFile : public InMapFile
+{
+public:
+  explicit InSymbolicMapFile(const std::string& fileName) : InMapFile(fileName) {}
+
+protected:
+  bool resolveSymbol(const std::string& text, double& value) override;
+  void numberRead(double value) override;
+
+private:
+  std::map<std::string, double> symbols;
+};
