@@ -4,8 +4,10 @@
  * Cards (CARD / MAKE_CARD), the card registry, decks (DeckOfCards) and the priority-list dealer:
  * priority order, preemption by earlier cards, postconditions, sticky decks, reset() of cards
  * that were not played in the previous frame, the activation graph and the errors.
- * The test cards only DEFINE parameters and only REQUIRE representations of this file, so that
- * every card registry of the test program can create them.
+ * The test cards only DEFINE parameters and only USE representations of this file, so that every
+ * card registry of the test program can create them. They must not REQUIRE anything: the
+ * requirements of all cards become requirements of the BehaviorControl module, and other tests
+ * of this program build the Default scenario's module graph, which has no provider for them.
  */
 
 #include "FrameworkTestSupport.h"
@@ -86,7 +88,7 @@ TEST_FW_DL_CONTROLLED_CARD(TestFwDlCardD, 3);
 /** Preconditions from a representation; default postconditions (!preconditions()). */
 CARD(TestFwDlLevelCard,
 {,
-  REQUIRES(TestFwDlInput),
+  USES(TestFwDlInput),
   DEFINES_PARAMETERS(
   {,
     (int)(3) minLevel,
@@ -131,6 +133,25 @@ class TestFwDlParentCard : public TestFwDlParentCardBase
   void reset() override { dealer.reset(); }
 };
 MAKE_CARD(TestFwDlParentCard);
+
+STREAMABLE(TestFwDlOther,
+{,
+  (int)(0) level,
+});
+
+/** REQUIRES and USES; not registered (no MAKE_CARD), see the file comment. */
+CARD(TestFwDlRequiringCard,
+{,
+  REQUIRES(TestFwDlInput),
+  USES(TestFwDlOther),
+});
+class TestFwDlRequiringCard : public TestFwDlRequiringCardBase
+{
+public:
+  void execute() override {}
+  int sum() const { return theTestFwDlInput.level + theTestFwDlOther.level; }
+  const TestFwDlInput* input() const { return &theTestFwDlInput; }
+};
 
 /** Neither pre- nor postconditions overridden; not registered (no MAKE_CARD). */
 CARD(TestFwDlDefaultsCard,
@@ -213,13 +234,32 @@ TEST_F(DealerTest, CardInfoListsRequirements)
 {
   std::vector<ModuleBase::Info> info;
   CardRegistry::collectInfo(info);
-  int required = 0;
   int used = 0;
   for(const ModuleBase::Info& i : info)
-    if(std::string(i.representation) == "TestFwDlInput")
-      (i.kind == ModuleBase::Info::required ? required : used) += 1;
-  EXPECT_EQ(required, 1) << "TestFwDlLevelCard REQUIRES it";
-  EXPECT_EQ(used, 1) << "TestFwDlFallbackCard USES it";
+  {
+    if(std::string(i.representation) == "TestFwDlInput" && i.kind == ModuleBase::Info::used)
+      ++used;
+    EXPECT_FALSE(i.kind == ModuleBase::Info::required && std::string(i.representation).compare(0, 6, "TestFw") == 0)
+      << "registered test cards must not require " << i.representation << " (see the file comment)";
+  }
+  EXPECT_EQ(used, 2) << "TestFwDlLevelCard and TestFwDlFallbackCard USE it";
+
+  std::vector<ModuleBase::Info> requiring;
+  TestFwDlRequiringCard::getCardInfo(requiring);
+  ASSERT_EQ(requiring.size(), 2u);
+  EXPECT_EQ(requiring[0].kind, ModuleBase::Info::required);
+  EXPECT_STREQ(requiring[0].representation, "TestFwDlInput");
+  EXPECT_EQ(requiring[1].kind, ModuleBase::Info::used);
+  EXPECT_STREQ(requiring[1].representation, "TestFwDlOther");
+}
+
+TEST_F(DealerTest, RequiresAndUsesReferToTheCurrentBlackboard)
+{
+  TestFwDlRequiringCard card;
+  blackboard.alloc<TestFwDlInput>("TestFwDlInput").level = 9;
+  blackboard.alloc<TestFwDlOther>("TestFwDlOther").level = 4;
+  EXPECT_EQ(card.sum(), 13);
+  EXPECT_EQ(card.input(), &blackboard.alloc<TestFwDlInput>("TestFwDlInput"));
 }
 
 TEST_F(DealerTest, DefaultPreAndPostconditions)

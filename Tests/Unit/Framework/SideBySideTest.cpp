@@ -299,7 +299,7 @@ MAKE_SKILL_IMPLEMENTATION(TestFwSbsMoveImpl);
 CARD(TestFwSbsChaseCard,
 {,
   CALLS(TestFwSbsMove),
-  REQUIRES(TestFwSbsPerception),
+  USES(TestFwSbsPerception), // not REQUIRES: that would become a requirement of BehaviorControl
   DEFINES_PARAMETERS(
   {,
     (int)(1000) maxDistance,

@@ -8,6 +8,9 @@
  * interface (skills.cfg) with its errors.
  * The second implementation of TestFwSkChoice is registered only inside the tests that need it,
  * so that every other skill registry of the test program sees one implementation only.
+ * Registered implementations and cards only USE representations: whatever they REQUIRE becomes a
+ * requirement of the BehaviorControl module, and other tests of this program build the Default
+ * scenario's module graph, which has no provider for the test representations.
  */
 
 #include "FrameworkTestSupport.h"
@@ -82,7 +85,7 @@ SKILL_IMPLEMENTATION(TestFwSkWalkImpl,
 {,
   IMPLEMENTS(TestFwSkWalk),
   IMPLEMENTS(TestFwSkStop),
-  REQUIRES(TestFwSkInput),
+  USES(TestFwSkInput),
   MODIFIES(TestFwSkMotionRequest),
   DEFINES_PARAMETERS(
   {,
@@ -173,6 +176,7 @@ MAKE_SKILL_IMPLEMENTATION(TestFwSkChoiceA);
 SKILL_IMPLEMENTATION(TestFwSkChoiceB,
 {,
   IMPLEMENTS(TestFwSkChoice),
+  REQUIRES(TestFwSkInput),
   MODIFIES(TestFwSkMotionRequest),
 });
 class TestFwSkChoiceB : public TestFwSkChoiceBBase
@@ -184,7 +188,7 @@ class TestFwSkChoiceB : public TestFwSkChoiceBBase
 CARD(TestFwSkKickCard,
 {,
   CALLS(TestFwSkKick),
-  REQUIRES(TestFwSkInput),
+  USES(TestFwSkInput),
 });
 class TestFwSkKickCard : public TestFwSkKickCardBase
 {
@@ -312,7 +316,7 @@ TEST_F(SkillTest, ImplementsTwoInterfaces)
   std::vector<ModuleBase::Info> info;
   descriptor->getInfo(info);
   ASSERT_EQ(info.size(), 2u);
-  EXPECT_EQ(info[0].kind, ModuleBase::Info::required);
+  EXPECT_EQ(info[0].kind, ModuleBase::Info::used);
   EXPECT_STREQ(info[0].representation, "TestFwSkInput");
   EXPECT_EQ(info[1].kind, ModuleBase::Info::modified);
   EXPECT_STREQ(info[1].representation, "TestFwSkMotionRequest");
@@ -324,6 +328,28 @@ TEST_F(SkillTest, ImplementsTwoInterfaces)
   EXPECT_EQ(motionRequest().motion, TestFwSkMotionRequest::stand);
   EXPECT_EQ(motionRequest().speed.translation, Vector2f::Zero());
   endFrame();
+}
+
+TEST_F(SkillTest, ImplementationInfo)
+{
+  std::vector<ModuleBase::Info> info;
+  TestFwSkChoiceB::getSkillInfo(info);
+  ASSERT_EQ(info.size(), 2u);
+  EXPECT_EQ(info[0].kind, ModuleBase::Info::required);
+  EXPECT_STREQ(info[0].representation, "TestFwSkInput");
+  EXPECT_EQ(info[1].kind, ModuleBase::Info::modified);
+
+  std::vector<ModuleBase::Info> all;
+  SkillRegistry::collectInfo(all);
+  for(const ModuleBase::Info& i : all)
+    EXPECT_FALSE(i.kind == ModuleBase::Info::required && std::string(i.representation).compare(0, 6, "TestFw") == 0)
+      << "registered test skills must not require " << i.representation << " (see the file comment)";
+  {
+    ScopedChoiceB registration;
+    std::vector<ModuleBase::Info> withB;
+    SkillRegistry::collectInfo(withB);
+    EXPECT_EQ(withB.size(), all.size() + 2);
+  }
 }
 
 TEST_F(SkillTest, ParametersAndDefaults)

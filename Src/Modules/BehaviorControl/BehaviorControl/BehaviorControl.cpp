@@ -29,15 +29,17 @@ namespace
 }
 
 BehaviorControl::BehaviorControl() :
-  theMotionRequest(Blackboard::getInstance().alloc<MotionRequest>("MotionRequest")),
-  theHeadMotionRequest(Blackboard::getInstance().alloc<HeadMotionRequest>("HeadMotionRequest")),
-  theBehaviorStatus(Blackboard::getInstance().alloc<BehaviorStatus>("BehaviorStatus"))
+  theArmMotionRequest(Blackboard::getInstance().alloc<ArmMotionRequest>("ArmMotionRequest")),
+  theMotionRequest(Blackboard::getInstance().alloc<MotionRequest>("MotionRequest"))
 {
   std::string skillsFile;
   const std::map<std::string, std::string> choices = loadSkillChoices(skillsFile);
   skillRegistry = std::make_unique<SkillRegistry>(choices, skillsFile);
   SkillRegistry::Scope skillScope(*skillRegistry);
   cardRegistry = std::make_unique<CardRegistry>();
+  theActivitySkill = &skillRegistry->getSkill<Skills::ActivitySkill>("Activity");
+  theLookForwardSkill = &skillRegistry->getSkill<Skills::LookForwardSkill>("LookForward");
+  theStandSkill = &skillRegistry->getSkill<Skills::StandSkill>("Stand");
   skillRegistry->checkImplemented();
   theRootCard = cardRegistry->getCard(rootCard);
   if(!theRootCard)
@@ -63,17 +65,21 @@ void BehaviorControl::beforeUpdates()
   CardRegistry::Scope cardScope(*cardRegistry);
   skillRegistry->preProcess(theFrameInfo.time);
   cardRegistry->preProcess(theFrameInfo.time);
+  // Arms are only moved by a skill that asks for it in this frame.
+  theArmMotionRequest.armMotion[Arms::left] = ArmMotionRequest::none;
+  theArmMotionRequest.armMotion[Arms::right] = ArmMotionRequest::none;
   if(theRobotInfo.penalty != PENALTY_NONE)
   {
-    // A penalised robot stands and looks ahead; no card is played (as B-Human's module does it).
-    theMotionRequest.motion = MotionRequest::stand;
-    theHeadMotionRequest.mode = HeadMotionRequest::panTiltMode;
-    theHeadMotionRequest.pan = 0.f;
-    theHeadMotionRequest.tilt = 0.f;
-    theBehaviorStatus.activity = BehaviorStatus::unknown;
+    // A penalised robot stands high and looks ahead; no card is played (as in B-Human).
+    (*theActivitySkill)(BehaviorStatus::unknown);
+    (*theLookForwardSkill)();
+    (*theStandSkill)(true);
   }
   else
     theRootCard->call();
+  theMotionRequest.ballEstimate = theBallModel.estimate;
+  theMotionRequest.ballEstimateTimestamp = theBallModel.timeWhenLastSeen;
+  theMotionRequest.ballTimeWhenLastSeen = theBallModel.timeWhenLastSeen;
   cardRegistry->postProcess();
   skillRegistry->postProcess();
 

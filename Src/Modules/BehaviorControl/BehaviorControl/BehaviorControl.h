@@ -11,8 +11,10 @@
 
 #include "Representations/BehaviorControl/ActivationGraph.h"
 #include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/BehaviorControl/Skills.h"
 #include "Representations/Communication/RobotInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Modeling/BallModel.h"
 #include "Representations/MotionControl/ArmMotionRequest.h"
 #include "Representations/MotionControl/HeadMotionRequest.h"
 #include "Representations/MotionControl/MotionRequest.h"
@@ -34,6 +36,7 @@ STREAMABLE(SkillsConfiguration,
 
 MODULE(BehaviorControl,
 {,
+  REQUIRES(BallModel),
   REQUIRES(FrameInfo),
   REQUIRES(RobotInfo),
   PROVIDES(ActivationGraph),
@@ -60,9 +63,11 @@ private:
   std::unique_ptr<SkillRegistry> skillRegistry;
   std::unique_ptr<CardRegistry> cardRegistry;
   CardBase* theRootCard = nullptr;
+  ArmMotionRequest& theArmMotionRequest;
   MotionRequest& theMotionRequest;
-  HeadMotionRequest& theHeadMotionRequest;
-  BehaviorStatus& theBehaviorStatus;
+  Skills::ActivitySkill* theActivitySkill = nullptr; /**< For penalised robots. */
+  Skills::LookForwardSkill* theLookForwardSkill = nullptr;
+  Skills::StandSkill* theStandSkill = nullptr;
   ActivationGraph activationGraph; /**< The cards played in the last frame. */
 
   void beforeUpdates() override;
