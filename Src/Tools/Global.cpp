@@ -13,8 +13,7 @@ namespace
   thread_local const std::string* currentConfigDirectory = nullptr;
 }
 
-Global::Scope::Scope(const Settings& settings, const std::string& configDirectory) :
-  previousSettings(currentSettings), previousConfigDirectory(currentConfigDirectory), configDirectory(configDirectory)
+Global::Scope::Scope(const Settings& settings, const std::string& configDirectory) : previousSettings(currentSettings), previousConfigDirectory(currentConfigDirectory), configDirectory(configDirectory)
 {
   currentSettings = &settings;
   currentConfigDirectory = &this->configDirectory;

@@ -78,7 +78,8 @@ struct Range : public Streamable
    * @param t The value.
    * @return min if t < min, max if t > max, t otherwise.
    */
-  constexpr T limit(T t) const { return t < min ? min : t > max ? max : t; }
+  constexpr T limit(T t) const { return t < min ? min : t > max ? max
+                                                                : t; }
 
   /** Limits both ends of another range to this range. */
   Range<T> limit(const Range<T>& r) const { return Range<T>(limit(r.min), limit(r.max)); }
@@ -91,7 +92,11 @@ struct Range : public Streamable
    * @param t The value.
    * @return t.
    */
-  T& clamp(T& t) const { t = limit(t); return t; }
+  T& clamp(T& t) const
+  {
+    t = limit(t);
+    return t;
+  }
 
   /** Limits every coefficient of an Eigen object to this range in place. */
   template<typename Derived>

@@ -67,7 +67,8 @@ namespace
         config = arguments[++i];
       else
       {
-        std::cerr << "mcsda selfcheck: unknown argument '" << arguments[i] << "'\n" << usage;
+        std::cerr << "mcsda selfcheck: unknown argument '" << arguments[i] << "'\n"
+                  << usage;
         return CommandLine::badInput;
       }
     }

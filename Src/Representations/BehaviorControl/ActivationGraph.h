@@ -41,8 +41,7 @@ STREAMABLE(ActivationGraph,
 });
 
 inline ActivationGraph::Node::Node(const std::string& option, int depth, const std::string& state, int optionTime, int stateTime,
-                                   const std::vector<std::string>& parameters) :
-  option(option), depth(depth), state(state), optionTime(optionTime), stateTime(stateTime), parameters(parameters)
+  const std::vector<std::string>& parameters) : option(option), depth(depth), state(state), optionTime(optionTime), stateTime(stateTime), parameters(parameters)
 {}
 
 /** The activation graph of the team behavior. */

@@ -6,8 +6,7 @@
 
 #include "GameInfo.h"
 
-GameInfo::GameInfo() :
-  RoboCup::RoboCupGameControlData()
+GameInfo::GameInfo() : RoboCup::RoboCupGameControlData()
 {}
 
 std::string GameInfo::getStateAsString() const

@@ -8,10 +8,9 @@
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
 
-RobotInfo::RobotInfo() :
-  RoboCup::RobotInfo(),
-  number(Global::getSettings().playerNumber),
-  mode(active)
+RobotInfo::RobotInfo() : RoboCup::RobotInfo(),
+                         number(Global::getSettings().playerNumber),
+                         mode(active)
 {}
 
 std::string RobotInfo::getPenaltyAsString() const

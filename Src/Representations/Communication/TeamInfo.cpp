@@ -18,8 +18,7 @@ namespace
   });
 }
 
-TeamInfo::TeamInfo() :
-  RoboCup::TeamInfo()
+TeamInfo::TeamInfo() : RoboCup::TeamInfo()
 {}
 
 int TeamInfo::getSubstitutedPlayerNumber(int number) const

@@ -19,9 +19,10 @@ STREAMABLE(BallSpecification,
   float ballSpeedUpperBound() const
   {
     return std::sqrt(2.f * -friction * 1000.f * kickDistanceUpperBound);
-  },
+}
+,
 
-  (float)(50.f) radius, /**< The radius of the ball (in mm). */
-  (float)(-0.13f) friction, /**< The deceleration of a rolling ball (negative, in m/s^2). */
-  (float)(20000.f) kickDistanceUpperBound, /**< A distance longer than (but near to) the longest kick of a NAO (in mm). */
+  (float)(50.f)radius, /**< The radius of the ball (in mm). */
+  (float)(-0.13f)friction, /**< The deceleration of a rolling ball (negative, in m/s^2). */
+  (float)(20000.f)kickDistanceUpperBound, /**< A distance longer than (but near to) the longest kick of a NAO (in mm). */
 });

@@ -76,7 +76,7 @@ Pose2f FieldDimensions::randomPoseOnField() const
 Pose2f FieldDimensions::randomPoseOnField(std::mt19937& generator) const
 {
   return Pose2f::random(Rangef(-pi, pi), Rangef(xPosOwnGroundLine, xPosOpponentGroundLine),
-                        Rangef(yPosRightSideline, yPosLeftSideline), generator);
+    Rangef(yPosRightSideline, yPosLeftSideline), generator);
 }
 
 Pose2f FieldDimensions::randomPoseOnCarpet() const
@@ -88,7 +88,7 @@ Pose2f FieldDimensions::randomPoseOnCarpet() const
 Pose2f FieldDimensions::randomPoseOnCarpet(std::mt19937& generator) const
 {
   return Pose2f::random(Rangef(-pi, pi), Rangef(xPosOwnFieldBorder, xPosOpponentFieldBorder),
-                        Rangef(yPosRightFieldBorder, yPosLeftFieldBorder), generator);
+    Rangef(yPosRightFieldBorder, yPosLeftFieldBorder), generator);
 }
 
 void FieldDimensions::serialize(In* in, Out* out)

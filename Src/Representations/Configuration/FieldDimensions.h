@@ -111,33 +111,35 @@ struct FieldDimensions : public SimpleFieldDimensions
     {
       x.add(p.x());
       y.add(p.y());
-    }
+}
 
-    /** Whether a point lies inside (borders included). */
-    bool isInside(const Vector2f& p) const
-    {
-      return x.isInside(p.x()) && y.isInside(p.y());
-    }
+/** Whether a point lies inside (borders included). */
+bool
+isInside(const Vector2f& p) const
+{
+  return x.isInside(p.x()) && y.isInside(p.y());
+}
 
-    /** Whether nothing was added yet. */
-    bool isEmpty() const
-    {
-      return x.min > x.max || y.min > y.max;
-    }
+/** Whether nothing was added yet. */
+bool isEmpty() const
+{
+  return x.min > x.max || y.min > y.max;
+}
 
-    /** Moves a point to the nearest point inside. */
-    void clip(Vector2f& p) const
-    {
-      x.clamp(p.x());
-      y.clamp(p.y());
-    },
+/** Moves a point to the nearest point inside. */
+void clip(Vector2f& p) const
+{
+  x.clamp(p.x());
+  y.clamp(p.y());
+}
+,
 
-    (Rangef) x, /**< The range along the x axis. */
-    (Rangef) y, /**< The range along the y axis. */
-  });
+  (Rangef)x, /**< The range along the x axis. */
+  (Rangef)y, /**< The range along the y axis. */
+});
 
-  /** The kinds of corners the field lines form (the number is the direction of the opening). */
-  ENUM(CornerClass,
+/** The kinds of corners the field lines form (the number is the direction of the opening). */
+ENUM(CornerClass,
   {,
     xCorner,
     tCorner0,
@@ -149,71 +151,73 @@ struct FieldDimensions : public SimpleFieldDimensions
     lCorner180,
     lCorner270,
   });
-  static const int numOfCornerClasses = numOfCornerClasss;
+static const int numOfCornerClasses = numOfCornerClasss;
 
-  Boundary boundary; /**< The carpet (computed from the field borders). */
-  LinesTable fieldLines; /**< The field lines including the segments of the center circle. */
-  LinesTable goalFrameLines; /**< The parts of the goal frames that are on the ground. */
-  LinesTable fieldLinesWithGoalFrame; /**< fieldLines and goalFrameLines. */
-  ENUM_INDEXED_ARRAY(std::vector<Vector2f>, CornerClass) corners; /**< All corners of each class. */
+Boundary boundary; /**< The carpet (computed from the field borders). */
+LinesTable fieldLines; /**< The field lines including the segments of the center circle. */
+LinesTable goalFrameLines; /**< The parts of the goal frames that are on the ground. */
+LinesTable fieldLinesWithGoalFrame; /**< fieldLines and goalFrameLines. */
+ENUM_INDEXED_ARRAY(std::vector<Vector2f>, CornerClass)
+corners; /**< All corners of each class. */
 
-  /**
+/**
    * Reads fieldDimensions.cfg from the configuration search path.
    * @throws ConfigError if the file is missing or has errors (file:line: message).
    */
-  void load();
+void load();
 
-  /** Whether a point is on the carpet (borders included). */
-  bool isInsideCarpet(const Vector2f& p) const
-  {
-    return p.x() <= xPosOpponentFieldBorder && p.x() >= xPosOwnFieldBorder && p.y() <= yPosLeftFieldBorder && p.y() >= yPosRightFieldBorder;
-  }
+/** Whether a point is on the carpet (borders included). */
+bool isInsideCarpet(const Vector2f& p) const
+{
+  return p.x() <= xPosOpponentFieldBorder && p.x() >= xPosOwnFieldBorder && p.y() <= yPosLeftFieldBorder && p.y() >= yPosRightFieldBorder;
+}
 
-  /**
+/**
    * Moves a point onto the carpet.
    * @param v The point.
    * @return How far it was moved.
    */
-  float clipToCarpet(Vector2f& v) const;
+float clipToCarpet(Vector2f& v) const;
 
-  /** Whether a point is inside the field lines (lines included). */
-  bool isInsideField(const Vector2f& p) const
-  {
-    return p.x() <= xPosOpponentGroundLine && p.x() >= xPosOwnGroundLine && p.y() <= yPosLeftSideline && p.y() >= yPosRightSideline;
-  }
+/** Whether a point is inside the field lines (lines included). */
+bool isInsideField(const Vector2f& p) const
+{
+  return p.x() <= xPosOpponentGroundLine && p.x() >= xPosOwnGroundLine && p.y() <= yPosLeftSideline && p.y() >= yPosRightSideline;
+}
 
-  /** Whether a point is inside the own half of the field (lines included). */
-  bool isInsideOwnHalf(const Vector2f& p) const
-  {
-    return p.x() <= xPosHalfWayLine && p.x() >= xPosOwnGroundLine && p.y() <= yPosLeftSideline && p.y() >= yPosRightSideline;
-  }
+/** Whether a point is inside the own half of the field (lines included). */
+bool isInsideOwnHalf(const Vector2f& p) const
+{
+  return p.x() <= xPosHalfWayLine && p.x() >= xPosOwnGroundLine && p.y() <= yPosLeftSideline && p.y() >= yPosRightSideline;
+}
 
-  /**
+/**
    * Moves a point into the field lines.
    * @param v The point.
    * @return How far it was moved.
    */
-  float clipToField(Vector2f& v) const;
+float clipToField(Vector2f& v) const;
 
-  /** A random pose inside the field lines (thread-local random engine). */
-  Pose2f randomPoseOnField() const;
+/** A random pose inside the field lines (thread-local random engine). */
+Pose2f randomPoseOnField() const;
 
-  /** A random pose inside the field lines drawn from a given engine (reproducible). */
-  Pose2f randomPoseOnField(std::mt19937& generator) const;
+/** A random pose inside the field lines drawn from a given engine (reproducible). */
+Pose2f randomPoseOnField(std::mt19937& generator) const;
 
-  /** A random pose on the carpet (thread-local random engine). */
-  Pose2f randomPoseOnCarpet() const;
+/** A random pose on the carpet (thread-local random engine). */
+Pose2f randomPoseOnCarpet() const;
 
-  /** A random pose on the carpet drawn from a given engine (reproducible). */
-  Pose2f randomPoseOnCarpet(std::mt19937& generator) const;
+/** A random pose on the carpet drawn from a given engine (reproducible). */
+Pose2f randomPoseOnCarpet(std::mt19937& generator) const;
 
-  /**
+/**
    * Streams the dimensions, the straight field lines, the goal frame lines, the center circle and
    * the corners. After reading, the derived tables and the boundary are rebuilt.
    */
-  void serialize(In* in, Out* out) override;
+void serialize(In* in, Out* out) override;
 
 private:
-  LinesTable straightFieldLines; /**< The field lines as read. */
-  LinesTable::Circle centerCircle; /**< The center circle as read. */
-};
+LinesTable straightFieldLines; /**< The field lines as read. */
+LinesTable::Circle centerCircle; /**< The center circle as read. */
+}
+;

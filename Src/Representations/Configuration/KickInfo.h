@@ -75,5 +75,5 @@ STREAMABLE(KickInfo,
 inline KickInfo::KickInfo()
 {
   FOREACH_ENUM(KickType, kickType)
-    kicks[kickType].kickType = kickType;
+  kicks[kickType].kickType = kickType;
 }

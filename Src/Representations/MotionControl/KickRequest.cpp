@@ -10,7 +10,7 @@
 KickRequest::KickMotionID KickRequest::getKickMotionFromName(const char* name)
 {
   FOREACH_ENUM(KickMotionID, kick)
-    if(!std::strcmp(name, TypeRegistry::getEnumName(kick)))
-      return kick;
+  if(!std::strcmp(name, TypeRegistry::getEnumName(kick)))
+    return kick;
   return numOfKickMotionIDs;
 }

@@ -28,18 +28,16 @@ STREAMABLE(DynPoint,
   (Vector3f)(Vector3f::Zero()) odometryOffset, /**< The odometry of the phase. */
 });
 
-inline DynPoint::DynPoint(int limb, int phaseNumber, int duration, const Vector3f& translation, const Vector3f& angle, const Vector3f& odometryOffset) :
-  limb(limb), phaseNumber(phaseNumber), duration(duration), translation(translation), angle(angle), odometryOffset(odometryOffset)
+inline DynPoint::DynPoint(int limb, int phaseNumber, int duration, const Vector3f& translation, const Vector3f& angle, const Vector3f& odometryOffset) : limb(limb), phaseNumber(phaseNumber), duration(duration), translation(translation), angle(angle), odometryOffset(odometryOffset)
 {}
 
-inline DynPoint::DynPoint(int limb, int phaseNumber, const Vector3f& translation, const int duration) :
-  limb(limb), phaseNumber(phaseNumber), duration(duration), translation(translation)
+inline DynPoint::DynPoint(int limb, int phaseNumber, const Vector3f& translation, const int duration) : limb(limb), phaseNumber(phaseNumber), duration(duration), translation(translation)
 {}
 
 inline bool DynPoint::operator==(const DynPoint& other) const
 {
   return limb == other.limb && phaseNumber == other.phaseNumber && duration == other.duration &&
-         translation == other.translation && angle == other.angle && odometryOffset == other.odometryOffset;
+    translation == other.translation && angle == other.angle && odometryOffset == other.odometryOffset;
 }
 
 STREAMABLE(KickRequest,

@@ -7,8 +7,7 @@
 #include "RobotProcess.h"
 #include "Tools/Global.h"
 
-RobotProcess::RobotProcess(const Settings& settings, const std::string& configDirectory) :
-  settings(settings), configDirectory(configDirectory)
+RobotProcess::RobotProcess(const Settings& settings, const std::string& configDirectory) : settings(settings), configDirectory(configDirectory)
 {
   Global::Scope scope(this->settings, this->configDirectory);
   const ThreadsConfiguration configuration = ModuleManager::loadConfiguration(threadsFile);

@@ -30,16 +30,36 @@ public:
   constexpr operator const float&() const { return value; }
 
   constexpr Angle operator-() const { return Angle(-value); }
-  Angle& operator+=(float angle) { value += angle; return *this; }
-  Angle& operator-=(float angle) { value -= angle; return *this; }
-  Angle& operator*=(float angle) { value *= angle; return *this; }
-  Angle& operator/=(float angle) { value /= angle; return *this; }
+  Angle& operator+=(float angle)
+  {
+    value += angle;
+    return *this;
+  }
+  Angle& operator-=(float angle)
+  {
+    value -= angle;
+    return *this;
+  }
+  Angle& operator*=(float angle)
+  {
+    value *= angle;
+    return *this;
+  }
+  Angle& operator/=(float angle)
+  {
+    value /= angle;
+    return *this;
+  }
 
   /**
    * Normalises this angle to [-pi, pi).
    * @return This angle.
    */
-  Angle& normalize() { value = normalize(value); return *this; }
+  Angle& normalize()
+  {
+    value = normalize(value);
+    return *this;
+  }
 
   /**
    * Normalises an angle to [-pi, pi).

@@ -111,7 +111,7 @@ Geometry::Circle Geometry::getCircle(const Vector2i& point1, const Vector2i& poi
   const float b2 = b.squaredNorm();
   const float c2 = c.squaredNorm();
   const Vector2f center((a2 * (b.y() - c.y()) + b2 * (c.y() - a.y()) + c2 * (a.y() - b.y())) / d,
-                        (a2 * (c.x() - b.x()) + b2 * (a.x() - c.x()) + c2 * (b.x() - a.x())) / d);
+    (a2 * (c.x() - b.x()) + b2 * (a.x() - c.x()) + c2 * (b.x() - a.x())) / d);
   return Circle(center, (a - center).norm());
 }
 
@@ -152,8 +152,7 @@ int Geometry::getIntersectionOfLineAndCircle(const Line& line, const Circle& cir
 
 bool Geometry::checkIntersectionOfLines(const Vector2f& l1p1, const Vector2f& l1p2, const Vector2f& l2p1, const Vector2f& l2p2)
 {
-  return orientation(l1p1, l1p2, l2p1) * orientation(l1p1, l1p2, l2p2) <= 0
-         && orientation(l2p1, l2p2, l1p1) * orientation(l2p1, l2p2, l1p2) <= 0;
+  return orientation(l1p1, l1p2, l2p1) * orientation(l1p1, l1p2, l2p2) <= 0 && orientation(l2p1, l2p2, l1p1) * orientation(l2p1, l2p2, l1p2) <= 0;
 }
 
 bool Geometry::getIntersectionOfLines(const Line& line1, const Line& line2, Vector2f& intersection)
@@ -188,8 +187,7 @@ bool Geometry::getIntersectionOfLineAndConvexPolygon(const std::vector<Vector2f>
   {
     const Vector2f& from = polygon[i];
     const Vector2f& to = polygon[(i + 1) % polygon.size()];
-    if(isPointLeftOfLine(direction.base, lineEnd, from) && !isPointLeftOfLine(direction.base, lineEnd, to)
-       && getIntersectionOfLines(direction, Line(from, to - from), intersection))
+    if(isPointLeftOfLine(direction.base, lineEnd, from) && !isPointLeftOfLine(direction.base, lineEnd, to) && getIntersectionOfLines(direction, Line(from, to - from), intersection))
       return true;
   }
   return false;
@@ -229,14 +227,12 @@ float Geometry::distance(const Vector2i& point1, const Vector2i& point2)
 
 bool Geometry::isPointInsideRectangle(const Vector2f& bottomLeftCorner, const Vector2f& topRightCorner, const Vector2f& point)
 {
-  return point.x() >= bottomLeftCorner.x() && point.x() <= topRightCorner.x()
-         && point.y() >= bottomLeftCorner.y() && point.y() <= topRightCorner.y();
+  return point.x() >= bottomLeftCorner.x() && point.x() <= topRightCorner.x() && point.y() >= bottomLeftCorner.y() && point.y() <= topRightCorner.y();
 }
 
 bool Geometry::isPointInsideRectangle(const Vector2i& bottomLeftCorner, const Vector2i& topRightCorner, const Vector2i& point)
 {
-  return point.x() >= bottomLeftCorner.x() && point.x() <= topRightCorner.x()
-         && point.y() >= bottomLeftCorner.y() && point.y() <= topRightCorner.y();
+  return point.x() >= bottomLeftCorner.x() && point.x() <= topRightCorner.x() && point.y() >= bottomLeftCorner.y() && point.y() <= topRightCorner.y();
 }
 
 bool Geometry::isPointInsideRectangle2(const Vector2f& corner1, const Vector2f& corner2, const Vector2f& point)
@@ -319,7 +315,7 @@ bool Geometry::clipPointInsideRectangle(const Vector2i& bottomLeftCorner, const 
 }
 
 bool Geometry::getIntersectionPointsOfLineAndRectangle(const Vector2f& bottomLeft, const Vector2f& topRight,
-                                                       const Line& line, Vector2f& point1, Vector2f& point2)
+  const Line& line, Vector2f& point1, Vector2f& point2)
 {
   Vector2f points[2];
   const int count = crossingsOfRectangle(bottomLeft, topRight, line, points);
@@ -331,7 +327,7 @@ bool Geometry::getIntersectionPointsOfLineAndRectangle(const Vector2f& bottomLef
 }
 
 bool Geometry::getIntersectionPointsOfLineAndRectangle(const Vector2i& bottomLeft, const Vector2i& topRight,
-                                                       const Line& line, Vector2i& point1, Vector2i& point2)
+  const Line& line, Vector2i& point1, Vector2i& point2)
 {
   Vector2f points[2];
   const int count = crossingsOfRectangle(bottomLeft.cast<float>(), topRight.cast<float>(), line, points);

@@ -175,11 +175,11 @@ namespace Geometry
    * @return Whether the line meets the rectangle at all.
    */
   [[nodiscard]] bool getIntersectionPointsOfLineAndRectangle(const Vector2f& bottomLeft, const Vector2f& topRight,
-                                                             const Line& line, Vector2f& point1, Vector2f& point2);
+    const Line& line, Vector2f& point1, Vector2f& point2);
 
   /** The same for integer coordinates; the crossings are truncated towards 0. */
   [[nodiscard]] bool getIntersectionPointsOfLineAndRectangle(const Vector2i& bottomLeft, const Vector2i& topRight,
-                                                             const Line& line, Vector2i& point1, Vector2i& point2);
+    const Line& line, Vector2i& point1, Vector2i& point2);
 
   /**
    * Whether a point lies strictly left of the infinite line from start through end.

@@ -117,28 +117,22 @@ private:
   static float uniform(const Rangef& range, Generator& generator);
 };
 
-inline Pose2f::Pose2f(const float x, const float y) :
-  translation(x, y)
+inline Pose2f::Pose2f(const float x, const float y) : translation(x, y)
 {}
 
-inline Pose2f::Pose2f(const Vector2f& translation) :
-  translation(translation)
+inline Pose2f::Pose2f(const Vector2f& translation) : translation(translation)
 {}
 
-inline Pose2f::Pose2f(const Angle rotation) :
-  rotation(rotation)
+inline Pose2f::Pose2f(const Angle rotation) : rotation(rotation)
 {}
 
-inline Pose2f::Pose2f(const Angle rotation, const Vector2f& translation) :
-  rotation(rotation), translation(translation)
+inline Pose2f::Pose2f(const Angle rotation, const Vector2f& translation) : rotation(rotation), translation(translation)
 {}
 
-inline Pose2f::Pose2f(const Angle rotation, const float x, const float y) :
-  rotation(rotation), translation(x, y)
+inline Pose2f::Pose2f(const Angle rotation, const float x, const float y) : rotation(rotation), translation(x, y)
 {}
 
-inline Pose2f::Pose2f(const float rot, const float x, const float y) :
-  rotation(rot), translation(x, y)
+inline Pose2f::Pose2f(const float rot, const float x, const float y) : rotation(rot), translation(x, y)
 {}
 
 inline Vector2f Pose2f::operator*(const Vector2f& other) const

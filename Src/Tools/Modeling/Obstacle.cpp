@@ -29,12 +29,10 @@ namespace
 }
 
 Obstacle::Obstacle(const Matrix2f& covariance, const Vector2f& center, const Vector2f& left, const Vector2f& right, const Vector2f& velocity,
-                   unsigned int lastSeen, Type type) :
-  covariance(covariance), center(center), left(left), right(right), velocity(velocity), lastSeen(lastSeen), type(type)
+  unsigned int lastSeen, Type type) : covariance(covariance), center(center), left(left), right(right), velocity(velocity), lastSeen(lastSeen), type(type)
 {}
 
-Obstacle::Obstacle(const Matrix2f& covariance, const Vector2f& center, unsigned int lastSeen, Type type) :
-  covariance(covariance), center(center), velocity(Vector2f::Zero()), lastSeen(lastSeen), type(type)
+Obstacle::Obstacle(const Matrix2f& covariance, const Vector2f& center, unsigned int lastSeen, Type type) : covariance(covariance), center(center), velocity(Vector2f::Zero()), lastSeen(lastSeen), type(type)
 {
   setLeftRight(type == goalpost ? goalPostRadius() : getRobotDepth());
 }

@@ -11,8 +11,7 @@ namespace
   thread_local Blackboard* currentBlackboard = nullptr;
 }
 
-Blackboard::Scope::Scope(Blackboard& blackboard) :
-  previous(currentBlackboard)
+Blackboard::Scope::Scope(Blackboard& blackboard) : previous(currentBlackboard)
 {
   currentBlackboard = &blackboard;
 }

@@ -123,7 +123,7 @@ std::string lowerFirstName(const std::string& name);
   class Name##Base : public ModuleBase, public Name##Module::Parameters \
   { \
     using ThisBase = Name##Base; \
-  \
+\
   public: \
     explicit Name##Base(const char* fileName = nullptr) \
     { \
@@ -137,7 +137,7 @@ std::string lowerFirstName(const std::string& name);
       static_cast<void>(info); \
       MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, moduleInfo, __VA_ARGS__) \
     } \
-  \
+\
   protected: \
     MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, ref, __VA_ARGS__) \
     MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, update, __VA_ARGS__) \

@@ -62,7 +62,7 @@ ModuleManager::ModuleManager(const ThreadsConfiguration& configuration, const st
       {
         if(!providerOf.count(info.representation) && !defaults.count(info.representation))
           throw ModuleGraphError(source + ": representation '" + std::string(info.representation) + "' required by '" + name +
-                                 "' has no provider (select one in representationProviders or list it in defaultRepresentations)");
+            "' has no provider (select one in representationProviders or list it in defaultRepresentations)");
         if(std::find(node.requires_.begin(), node.requires_.end(), info.representation) == node.requires_.end())
           node.requires_.push_back(info.representation);
       }

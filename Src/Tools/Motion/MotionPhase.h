@@ -38,8 +38,7 @@ struct MotionPhase
    * A phase of a type.
    * @param type The type.
    */
-  explicit MotionPhase(Type type) :
-    type(type)
+  explicit MotionPhase(Type type) : type(type)
   {}
 
   virtual ~MotionPhase() = default;

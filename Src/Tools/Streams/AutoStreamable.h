@@ -48,7 +48,8 @@ namespace Streaming
 /** The member declaration of an attribute: "T name;" or "T name = T(init...);". */
 #define MCSDA_PP_FIELD_DECL(c, e) MCSDA_PP_FAPPLY(MCSDA_PP_FIELD_DECL_I, (MCSDA_PP_FIELD_SPLIT(e)))
 #define MCSDA_PP_FIELD_DECL_I(type, rest) \
-  MCSDA_PP_FIF(MCSDA_PP_IS_PAREN(rest))(MCSDA_PP_FIELD_DECL_INIT, MCSDA_PP_FIELD_DECL_PLAIN)(type, rest)
+  MCSDA_PP_FIF(MCSDA_PP_IS_PAREN(rest)) \
+  (MCSDA_PP_FIELD_DECL_INIT, MCSDA_PP_FIELD_DECL_PLAIN)(type, rest)
 #define MCSDA_PP_FIELD_DECL_PLAIN(type, rest) MCSDA_PP_FUNWRAP type rest;
 #define MCSDA_PP_FIELD_DECL_INIT(type, rest) \
   MCSDA_PP_FAPPLY2(MCSDA_PP_FIELD_DECL_INIT_I, (type, MCSDA_PP_FIELD_INIT_SPLIT rest))
@@ -66,25 +67,25 @@ namespace Streaming
 #define STREAMABLE(Name, header, ...) \
   struct Name : public Streamable header; \
   MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_FIELD_DECL, ~, __VA_ARGS__) \
-  public: \
-    void serialize(In* in, Out* out) override \
-    { \
-      static_cast<void>(out); /* unused if there are no attributes */ \
-      MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_FIELD_STREAM, ~, __VA_ARGS__) \
-      if(in) \
-        Streaming::callOnRead(*this); \
-    } \
+public: \
+  void serialize(In* in, Out* out) override \
+  { \
+    static_cast<void>(out); /* unused if there are no attributes */ \
+    MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_FIELD_STREAM, ~, __VA_ARGS__) \
+    if(in) \
+      Streaming::callOnRead(*this); \
+  } \
   }
 
 #define STREAMABLE_WITH_BASE(Name, Base, header, ...) \
   struct Name : public Base header; \
   MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_FIELD_DECL, ~, __VA_ARGS__) \
-  public: \
-    void serialize(In* in, Out* out) override \
-    { \
-      Base::serialize(in, out); \
-      MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_FIELD_STREAM, ~, __VA_ARGS__) \
-      if(in) \
-        Streaming::callOnRead(*this); \
-    } \
+public: \
+  void serialize(In* in, Out* out) override \
+  { \
+    Base::serialize(in, out); \
+    MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_FIELD_STREAM, ~, __VA_ARGS__) \
+    if(in) \
+      Streaming::callOnRead(*this); \
+  } \
   }

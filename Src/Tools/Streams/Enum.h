@@ -25,7 +25,7 @@
   enum Name : unsigned char \
   { \
     MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENUM_DECL, ~, __VA_ARGS__) \
-    numOf##Name##s \
+      numOf##Name##s \
   }; \
   struct Name##_Info \
   { \

@@ -83,16 +83,26 @@ namespace Streaming
   // specialises functions for out == nullptr and would otherwise warn about a null "this" in the
   // writing branches it cannot rule out (-Wnonnull at -O2/-O3).
 
-  template<typename T> struct IsVector : std::false_type {};
-  template<typename T, typename A> struct IsVector<std::vector<T, A>> : std::true_type {};
-  template<typename T> struct IsStdArray : std::false_type {};
-  template<typename T, std::size_t N> struct IsStdArray<std::array<T, N>> : std::true_type {};
-  template<typename T> struct IsEnumIndexedArray : std::false_type {};
-  template<typename T, typename E, std::size_t N> struct IsEnumIndexedArray<EnumIndexedArray<T, E, N>> : std::true_type {};
-  template<typename T> struct IsEigenMatrix : std::false_type {};
-  template<typename S, int R, int C, int O, int MR, int MC> struct IsEigenMatrix<Eigen::Matrix<S, R, C, O, MR, MC>> : std::true_type {};
-  template<typename S, int R, int C, int O, int MR, int MC> struct IsEigenMatrix<Eigen::Array<S, R, C, O, MR, MC>> : std::true_type {};
-  template<typename T> struct Dependent : std::false_type {};
+  template<typename T> struct IsVector : std::false_type
+  {};
+  template<typename T, typename A> struct IsVector<std::vector<T, A>> : std::true_type
+  {};
+  template<typename T> struct IsStdArray : std::false_type
+  {};
+  template<typename T, std::size_t N> struct IsStdArray<std::array<T, N>> : std::true_type
+  {};
+  template<typename T> struct IsEnumIndexedArray : std::false_type
+  {};
+  template<typename T, typename E, std::size_t N> struct IsEnumIndexedArray<EnumIndexedArray<T, E, N>> : std::true_type
+  {};
+  template<typename T> struct IsEigenMatrix : std::false_type
+  {};
+  template<typename S, int R, int C, int O, int MR, int MC> struct IsEigenMatrix<Eigen::Matrix<S, R, C, O, MR, MC>> : std::true_type
+  {};
+  template<typename S, int R, int C, int O, int MR, int MC> struct IsEigenMatrix<Eigen::Array<S, R, C, O, MR, MC>> : std::true_type
+  {};
+  template<typename T> struct Dependent : std::false_type
+  {};
 
   /** The descriptor of an ENUM type; reports an error through the stream if the enum is unknown. */
   template<typename E> const EnumDescriptor* enumDescriptor()
@@ -359,8 +369,10 @@ namespace Streaming
     streamValue(nullptr, &out, const_cast<T&>(value));
   }
 
-  template<typename T, typename = void> struct HasOnRead : std::false_type {};
-  template<typename T> struct HasOnRead<T, std::void_t<decltype(std::declval<T&>().onRead())>> : std::true_type {};
+  template<typename T, typename = void> struct HasOnRead : std::false_type
+  {};
+  template<typename T> struct HasOnRead<T, std::void_t<decltype(std::declval<T&>().onRead())>> : std::true_type
+  {};
 
   /** Calls value.onRead() if the type declares it (STREAMABLE's hook after reading). */
   template<typename T> void callOnRead(T& value)

@@ -151,7 +151,8 @@ bool InMap::parseNumber(const std::string& text, double& value)
   errno = 0;
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
-  if(end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(value))
+  // inf and nan are accepted because they are written (e.g. a representation's "no value yet").
+  if(end == text.c_str() + text.size() && errno != ERANGE)
     return true;
   return resolveSymbol(text, value);
 }
@@ -235,8 +236,7 @@ void InMap::readAngle(float& value)
   {
     std::string text = v->text;
     double factor = 1.;
-    auto endsWith = [&text](const std::string& suffix)
-    {
+    auto endsWith = [&text](const std::string& suffix) {
       return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
     };
     if(endsWith("deg"))
@@ -280,9 +280,9 @@ void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
   if(const SimpleMap::Value* v = literal("an enum value"))
   {
     int result = descriptor.valueOf(v->text);
-    // Values without a name (such as numOfXs) are written as numbers, so they are read as numbers too.
-    if(result < 0 && !v->text.empty() && v->text.size() <= 3 && v->text.find_first_not_of("0123456789") == std::string::npos && std::stoi(v->text) <= 255)
-      result = std::stoi(v->text);
+    // numOfXs has no name: it is written as a number, so it is read as one (nothing else is).
+    if(result < 0 && v->text == std::to_string(descriptor.names.size()))
+      result = static_cast<int>(descriptor.names.size());
     if(result < 0)
       error(v->line, "'" + v->text + "' is not a value of " + descriptor.typeName + " (expected one of: " + descriptor.listOfNames() + ")");
     else
@@ -297,8 +297,7 @@ InMapFile::InMapFile(const std::string& fileName)
   setMap(std::make_unique<SimpleMap>(fileExists ? text : std::string(), fileName));
 }
 
-InMapString::InMapString(const std::string& text, const std::string& name) :
-  InMap(std::make_unique<SimpleMap>(text, name))
+InMapString::InMapString(const std::string& text, const std::string& name) : InMap(std::make_unique<SimpleMap>(text, name))
 {}
 
 bool InSymbolicMapFile::resolveSymbol(const std::string& text, double& value)

@@ -22,7 +22,7 @@ namespace
     {
       const char c = text[i];
       if(c == '=' || c == ',' || c == ';' || c == '[' || c == ']' || c == '{' || c == '}' || c == '"' || c == '\\' ||
-         static_cast<unsigned char>(c) < 32 || (c == '/' && i + 1 < text.size() && (text[i + 1] == '/' || text[i + 1] == '*')))
+        static_cast<unsigned char>(c) < 32 || (c == '/' && i + 1 < text.size() && (text[i + 1] == '/' || text[i + 1] == '*')))
         return true;
     }
     return false;
@@ -35,7 +35,9 @@ namespace
     {
       if(c == '"' || c == '\\')
         result += '\\';
-      result += c == '\n' ? std::string("\\n") : c == '\t' ? std::string("\\t") : c == '\r' ? std::string("\\r") : std::string(1, c);
+      result += c == '\n' ? std::string("\\n") : c == '\t' ? std::string("\\t")
+        : c == '\r'                                        ? std::string("\\r")
+                                                           : std::string(1, c);
     }
     return result + "\"";
   }
@@ -209,8 +211,7 @@ void OutMap::writeEnum(int value, const EnumDescriptor& descriptor)
     literal(std::to_string(value));
 }
 
-OutMapFile::OutMapFile(const std::string& fileName) :
-  fileName(fileName)
+OutMapFile::OutMapFile(const std::string& fileName) : fileName(fileName)
 {}
 
 OutMapFile::~OutMapFile()

@@ -45,7 +45,8 @@ private:
   void literal(const std::string& text, bool quoted = false);
 };
 
-class OutMapString : public OutMap {};
+class OutMapString : public OutMap
+{};
 
 /** Writes .cfg text to a file when destroyed or when commit() is called. */
 class OutMapFile : public OutMap

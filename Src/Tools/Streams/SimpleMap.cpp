@@ -12,8 +12,7 @@ namespace
   class Parser
   {
   public:
-    Parser(const std::string& text, const std::string& fileName, int maxDepth) :
-      text(text), fileName(fileName), maxDepth(maxDepth) {}
+    Parser(const std::string& text, const std::string& fileName, int maxDepth) : text(text), fileName(fileName), maxDepth(maxDepth) {}
 
     std::unique_ptr<SimpleMap::Value> parseFile()
     {
@@ -106,7 +105,9 @@ namespace
           {
             advance();
             c = text[pos];
-            c = c == 'n' ? '\n' : c == 't' ? '\t' : c == 'r' ? '\r' : c;
+            c = c == 'n' ? '\n' : c == 't' ? '\t'
+              : c == 'r'                   ? '\r'
+                                           : c;
           }
           value.text += c;
           advance();
@@ -230,11 +231,11 @@ const SimpleMap::Value* SimpleMap::Value::find(const std::string& name) const
 
 const char* SimpleMap::Value::kindName() const
 {
-  return kind == literal ? "a value" : kind == record ? "a record" : "an array";
+  return kind == literal ? "a value" : kind == record ? "a record"
+                                                      : "an array";
 }
 
-SimpleMap::SimpleMap(const std::string& text, const std::string& fileName, int maxDepth) :
-  name(fileName)
+SimpleMap::SimpleMap(const std::string& text, const std::string& fileName, int maxDepth) : name(fileName)
 {
   Parser parser(text, fileName, maxDepth);
   rootValue = parser.parseFile();

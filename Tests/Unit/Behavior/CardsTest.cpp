@@ -30,8 +30,8 @@ protected:
 TEST_F(CardsTest, AllCardsExistAndTheirSkillsAreImplemented)
 {
   for(const char* name : {"GameControlCard", "GameplayCard", "InitialCard", "SetCard", "FinishedCard", "FallenCard",
-                          "AfterInterceptBallCard", "LookAroundAfterPenaltyCard", "CodeReleaseKickAtGoalCard",
-                          "CodeReleasePositionForKickOffCard"})
+        "AfterInterceptBallCard", "LookAroundAfterPenaltyCard", "CodeReleaseKickAtGoalCard",
+        "CodeReleasePositionForKickOffCard"})
     EXPECT_NE(cards.getCard(name), nullptr) << name;
   EXPECT_NO_THROW(skills.checkImplemented());
 }

@@ -8,7 +8,8 @@
 
 #include "BehaviorTestBase.h"
 
-class HeadSkillsTest : public BehaviorTestBase {};
+class HeadSkillsTest : public BehaviorTestBase
+{};
 
 TEST_F(HeadSkillsTest, LookForward)
 {

@@ -7,7 +7,8 @@
 
 #include "BehaviorTestBase.h"
 
-class MotionSkillsTest : public BehaviorTestBase {};
+class MotionSkillsTest : public BehaviorTestBase
+{};
 
 TEST_F(MotionSkillsTest, EveryCalledSkillIsImplemented)
 {

@@ -9,7 +9,8 @@
 
 #include "BehaviorTestBase.h"
 
-class OutputSkillsTest : public BehaviorTestBase {};
+class OutputSkillsTest : public BehaviorTestBase
+{};
 
 TEST_F(OutputSkillsTest, ActivityPassTargetAndRecordTargetAndSpeed)
 {

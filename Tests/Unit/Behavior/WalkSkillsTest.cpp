@@ -7,7 +7,8 @@
 
 #include "BehaviorTestBase.h"
 
-class WalkSkillsTest : public BehaviorTestBase {};
+class WalkSkillsTest : public BehaviorTestBase
+{};
 
 TEST_F(WalkSkillsTest, WalkToPointWalksStraightToTheRelativeTarget)
 {

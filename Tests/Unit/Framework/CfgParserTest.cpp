@@ -14,6 +14,7 @@
 #include "Tools/Streams/AutoStreamable.h"
 #include <gtest/gtest.h>
 #include <climits>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -25,6 +26,13 @@ using FrameworkTest::startsWith;
 using FrameworkTest::TempDir;
 using FrameworkTest::writeCfg;
 using FrameworkTest::writeFile;
+
+STREAMABLE(TestFwCfgInfinite,
+{,
+  (float)(0.f) big,
+  (float)(0.f) small,
+  (float)(0.f) unknown,
+});
 
 STREAMABLE(TestFwCfgPoint,
 {,
@@ -248,21 +256,21 @@ TEST(CfgParserTest, WrittenFormat)
   inner.corners[1].x = 2.5f;
   inner.center.y = -1.f;
   EXPECT_EQ(writeCfg(inner),
-            "shape = square;\n"
-            "corners = [\n"
-            "  {\n"
-            "    x = 0;\n"
-            "    y = 0;\n"
-            "  },\n"
-            "  {\n"
-            "    x = 2.5;\n"
-            "    y = 0;\n"
-            "  },\n"
-            "];\n"
-            "center = {\n"
-            "  x = 0;\n"
-            "  y = -1;\n"
-            "};\n");
+    "shape = square;\n"
+    "corners = [\n"
+    "  {\n"
+    "    x = 0;\n"
+    "    y = 0;\n"
+    "  },\n"
+    "  {\n"
+    "    x = 2.5;\n"
+    "    y = 0;\n"
+    "  },\n"
+    "];\n"
+    "center = {\n"
+    "  x = 0;\n"
+    "  y = -1;\n"
+    "};\n");
 
   TestFwCfgAll all = makeAll();
   const std::string text = writeCfg(all);
@@ -416,7 +424,7 @@ TEST(CfgParserTest, Strings)
           "escapes = \"quote \\\" backslash \\\\ newline \\n tab \\t other \\q\";\n"
           "special = \"// not a comment /* either */\";\n"
           "list = [\"a,b\", plain, \"\", \"]\"];\n",
-          s);
+    s);
   EXPECT_EQ(s.plain, "GameControlCard");
   EXPECT_EQ(s.spaces, "two inner  spaces") << "unquoted literals keep inner spaces and lose trailing ones";
   EXPECT_EQ(s.quoted, "  padded, with; specials = [ ] { } ");
@@ -459,7 +467,7 @@ TEST(CfgParserTest, EigenVectorsAndMatrices)
   Local l;
   readCfg("v2 = {x = 1; y = 2;}; v3 = {x = 1; y = 2; z = 3;}; v4 = {x = 1; y = 2; z = 3; w = 4;}; v2i = {x = -1; y = 1;};\n"
           "m2 = {cols = [{x = 1; y = 2;}, {x = 3; y = 4;}];};",
-          l);
+    l);
   EXPECT_EQ(l.v2, Vector2f(1.f, 2.f));
   EXPECT_EQ(l.v3, Vector3f(1.f, 2.f, 3.f));
   EXPECT_EQ(l.v4, Vector4f(1.f, 2.f, 3.f, 4.f));
@@ -470,13 +478,13 @@ TEST(CfgParserTest, EigenVectorsAndMatrices)
   EXPECT_EQ(l.m2(1, 1), 4.f);
   EXPECT_THROW(readCfg("v2 = {x = 1; y = 2;}; v3 = {x = 1; y = 2;}; v4 = {x = 1; y = 2; z = 3; w = 4;}; v2i = {x = 1; y = 1;};"
                        "m2 = {cols = [{x = 1; y = 2;}, {x = 3; y = 4;}];};",
-                       l),
-               ConfigError)
+                 l),
+    ConfigError)
     << "Vector3f needs z";
   EXPECT_THROW(readCfg("v2 = {x = 1; y = 2;}; v3 = {x = 1; y = 2; z = 3;}; v4 = {x = 1; y = 2; z = 3; w = 4;}; v2i = {x = 1.5; y = 1;};"
                        "m2 = {cols = [{x = 1; y = 2;}, {x = 3; y = 4;}];};",
-                       l),
-               ConfigError)
+                 l),
+    ConfigError)
     << "Vector2i needs integers";
 }
 
@@ -655,4 +663,20 @@ TEST(CfgParserTest, SymbolsAreNotResolvedByPlainStreams)
   TestFwCfgPoint p;
   const std::string message = errorOf<ConfigError>([&] { readCfg("x = 1;\ny = -x;\n", p); });
   EXPECT_TRUE(startsWith(message, "test.cfg:2: attribute 'y': '-x' is not a number")) << message;
+}
+
+TEST(CfgParserTest, InfiniteAndNanFloatsRoundTrip)
+{
+  TestFwCfgInfinite value;
+  value.big = std::numeric_limits<float>::infinity();
+  value.small = -std::numeric_limits<float>::infinity();
+  value.unknown = std::numeric_limits<float>::quiet_NaN();
+  OutMapString out;
+  out << value;
+  InMapString in(out.text(), "inf.cfg");
+  TestFwCfgInfinite copy;
+  in >> copy;
+  EXPECT_EQ(copy.big, std::numeric_limits<float>::infinity());
+  EXPECT_EQ(copy.small, -std::numeric_limits<float>::infinity());
+  EXPECT_TRUE(std::isnan(copy.unknown));
 }

@@ -489,7 +489,7 @@ TEST_F(DealerTest, DeckIsReadFromCfg)
   });
   Decks decks;
   readCfg("normalPlay = {\n  sticky = false;\n  cards = [\n    TestFwDlCardB,\n    TestFwDlCardA,\n  ];\n};\nownKickoff = {sticky = true; cards = [TestFwDlCardC];};\n",
-          decks, "gameplayCard.cfg");
+    decks, "gameplayCard.cfg");
   EXPECT_FALSE(decks.normalPlay.sticky);
   EXPECT_EQ(decks.normalPlay.cards, (std::vector<std::string>{"TestFwDlCardB", "TestFwDlCardA"}));
   EXPECT_TRUE(decks.ownKickoff.sticky);

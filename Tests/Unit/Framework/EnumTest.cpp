@@ -92,7 +92,10 @@ TEST(EnumTest, GetEnumNameOutOfRangeIsNull)
   EXPECT_EQ(TypeRegistry::getEnumName(numOfTestFwEnFruits), nullptr);
   EXPECT_EQ(TypeRegistry::getEnumName(static_cast<TestFwEnFruit>(200)), nullptr);
   EXPECT_EQ(TypeRegistry::getEnumName(TestFwEnHolder::numOfTestFwEnKinds), nullptr);
-  enum NotRegistered { x };
+  enum NotRegistered
+  {
+    x
+  };
   EXPECT_EQ(TypeRegistry::getEnumName(x), nullptr) << "an enum not declared with ENUM has no names";
 }
 
@@ -119,7 +122,7 @@ TEST(EnumTest, ForeachEnum)
 {
   std::vector<std::string> names;
   FOREACH_ENUM(TestFwEnHolder::TestFwEnKind, kind)
-    names.push_back(TypeRegistry::getEnumName(kind));
+  names.push_back(TypeRegistry::getEnumName(kind));
   EXPECT_EQ(names, (std::vector<std::string>{"small", "medium", "large"}));
 
   std::vector<int> values;
@@ -132,18 +135,19 @@ TEST(EnumTest, ForeachEnum)
 
   values.clear();
   FOREACH_ENUM(TestFwEnFruit, fruit, numOfBerries)
-    values.push_back(fruit);
+  values.push_back(fruit);
   EXPECT_EQ(values, (std::vector<int>{0, 1})) << "the limit is exclusive";
 
   values.clear();
   FOREACH_ENUM(TestFwEnFruit, fruit, 0)
-    values.push_back(fruit);
+  values.push_back(fruit);
   EXPECT_TRUE(values.empty());
 }
 
 TEST(EnumTest, EnumIndexedArrayIsIndexedByTheEnum)
 {
-  ENUM_INDEXED_ARRAY(int, TestFwEnFruit) counts;
+  ENUM_INDEXED_ARRAY(int, TestFwEnFruit)
+  counts;
   static_assert(std::is_base_of_v<std::array<int, 3>, ENUM_INDEXED_ARRAY(int, TestFwEnFruit)>);
   EXPECT_EQ(counts.size(), 3u);
   counts.fill(0);
@@ -164,18 +168,18 @@ TEST(EnumTest, EnumsAreStreamedByName)
   h.kinds = {TestFwEnHolder::large, TestFwEnHolder::small};
   const std::string text = writeCfg(h);
   EXPECT_EQ(text,
-            "kind = medium;\n"
-            "weights = {\n"
-            "  small = 0.5;\n"
-            "  medium = 0.5;\n"
-            "  large = 2;\n"
-            "};\n"
-            "labels = {\n"
-            "  small = s;\n"
-            "  medium = m;\n"
-            "  large = l;\n"
-            "};\n"
-            "kinds = [large, small];\n");
+    "kind = medium;\n"
+    "weights = {\n"
+    "  small = 0.5;\n"
+    "  medium = 0.5;\n"
+    "  large = 2;\n"
+    "};\n"
+    "labels = {\n"
+    "  small = s;\n"
+    "  medium = m;\n"
+    "  large = l;\n"
+    "};\n"
+    "kinds = [large, small];\n");
 
   TestFwEnHolder r;
   readCfg("kind = large; weights = {small = 1; medium = 2; large = 3;}; labels = {small = a; medium = b; large = c;}; kinds = [medium];", r);

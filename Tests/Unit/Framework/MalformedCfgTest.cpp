@@ -58,7 +58,7 @@ namespace
   std::string holder(const std::string& replacedKey = "", const std::string& replacement = "")
   {
     const char* const lines[] = {"i = 1;", "u = 2;", "uc = 3;", "f = 4;", "b = true;", "a = 5deg;", "mode = beta;", "s = text;",
-                                 "p = {x = 1; y = 2;};", "list = [1, 2];", "arr = [1, 2, 3];", "points = [{x = 1; y = 2;}];"};
+      "p = {x = 1; y = 2;};", "list = [1, 2];", "arr = [1, 2, 3];", "points = [{x = 1; y = 2;}];"};
     std::string text;
     for(const char* line : lines)
     {
@@ -259,23 +259,23 @@ TEST(MalformedCfgTest, NotABool)
 TEST(MalformedCfgTest, UnknownEnumName)
 {
   EXPECT_EQ(errorWith("mode", "mode = delta;"),
-            "m.cfg:7: attribute 'mode': 'delta' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
+    "m.cfg:7: attribute 'mode': 'delta' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
   EXPECT_EQ(errorWith("mode", "mode = -1;"),
-            "m.cfg:7: attribute 'mode': '-1' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
+    "m.cfg:7: attribute 'mode': '-1' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
   EXPECT_EQ(errorWith("mode", "mode = 256;"),
-            "m.cfg:7: attribute 'mode': '256' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
+    "m.cfg:7: attribute 'mode': '256' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
   EXPECT_EQ(errorWith("mode", "mode = 1.5;"),
-            "m.cfg:7: attribute 'mode': '1.5' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
+    "m.cfg:7: attribute 'mode': '1.5' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
   EXPECT_EQ(errorWith("mode", "mode = Beta;"),
-            "m.cfg:7: attribute 'mode': 'Beta' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)")
+    "m.cfg:7: attribute 'mode': 'Beta' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)")
     << "names are case-sensitive";
   EXPECT_EQ(errorWith("mode", "mode = numOfTestFwMcModes;"),
-            "m.cfg:7: attribute 'mode': 'numOfTestFwMcModes' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
+    "m.cfg:7: attribute 'mode': 'numOfTestFwMcModes' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
 }
 
-TEST(MalformedCfgTest, EnumValuesWithoutNameAreReadAsNumbers)
+TEST(MalformedCfgTest, OnlyTheValueWithoutNameIsReadAsANumber)
 {
-  // Values without a name (such as numOfXs) are written as numbers, so they are read back as numbers.
+  // numOfXs has no name: it is written as a number, so it is read back as one; no other number is accepted.
   TestFwMcHolder h;
   h.mode = TestFwMcHolder::numOfTestFwMcModes;
   const std::string text = FrameworkTest::writeCfg(h);
@@ -283,8 +283,10 @@ TEST(MalformedCfgTest, EnumValuesWithoutNameAreReadAsNumbers)
   TestFwMcHolder r;
   readCfg(text, r);
   EXPECT_EQ(r.mode, TestFwMcHolder::numOfTestFwMcModes);
-  readCfg(holder("mode", "mode = 1;"), r);
-  EXPECT_EQ(r.mode, TestFwMcHolder::beta);
+  EXPECT_EQ(errorWith("mode", "mode = 1;"),
+    "m.cfg:7: attribute 'mode': '1' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
+  EXPECT_EQ(errorWith("mode", "mode = 4;"),
+    "m.cfg:7: attribute 'mode': '4' is not a value of TestFwMcHolder::TestFwMcMode (expected one of: alpha, beta, gamma)");
 }
 
 TEST(MalformedCfgTest, RecordOrArrayWhereAValueIsExpected)

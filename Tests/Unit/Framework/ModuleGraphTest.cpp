@@ -558,15 +558,15 @@ TEST_F(ModuleGraphTest, CycleNamesTheModulesInTheCycle)
   // A module waiting for the cycle is not part of it.
   const std::string tail = errorOf<ModuleGraphError>([] {
     ModuleManager manager(configuration({{"TestFwMgCycleRepTail", "TestFwMgCycle0Tail"}, {"TestFwMgB", "TestFwMgBProvider"},
-                                         {"TestFwMgCycleRepB", "TestFwMgCycleB"}, {"TestFwMgCycleRepA", "TestFwMgCycleA"}}),
-                          "threads.cfg");
+                            {"TestFwMgCycleRepB", "TestFwMgCycleB"}, {"TestFwMgCycleRepA", "TestFwMgCycleA"}}),
+      "threads.cfg");
   });
   EXPECT_EQ(tail, "threads.cfg: cycle in the module graph: TestFwMgCycleA -> TestFwMgCycleB -> TestFwMgCycleA");
   EXPECT_FALSE(contains(tail, "TestFwMgCycle0Tail")) << tail;
 
   const std::string ring = errorOf<ModuleGraphError>([] {
     ModuleManager manager(configuration({{"TestFwMgRingRepY", "TestFwMgRingY"}, {"TestFwMgRingRepZ", "TestFwMgRingZ"}, {"TestFwMgRingRepX", "TestFwMgRingX"}}),
-                          "threads.cfg");
+      "threads.cfg");
   });
   EXPECT_EQ(ring, "threads.cfg: cycle in the module graph: TestFwMgRingX -> TestFwMgRingZ -> TestFwMgRingY -> TestFwMgRingX");
 }
@@ -683,8 +683,7 @@ TEST_F(ModuleGraphTest, LoadsParametersErrors)
   writeFile(dir / "Config/Robots/Default/testFwMgLoader.cfg", "gain = 17;\nlabel = x;\nangle = 45 degrees;\nunused = 1;\n");
   const std::string malformed = errorOf<ConfigError>([&] { manager.instantiate(blackboard); });
   const std::string file = dir / "Config/Robots/Default/testFwMgLoader.cfg";
-  EXPECT_EQ(malformed, file + ":3: attribute 'angle': '45 degrees' is not an angle (a number with optional suffix deg, rad or pi)\n" + file +
-                         ":4: unknown attribute 'unused'");
+  EXPECT_EQ(malformed, file + ":3: attribute 'angle': '45 degrees' is not an angle (a number with optional suffix deg, rad or pi)\n" + file + ":4: unknown attribute 'unused'");
 }
 
 TEST_F(ModuleGraphTest, LowerFirstName)

@@ -44,7 +44,7 @@ namespace
 
   /** Every folder of the search path with location Lab and scenario Match, most specific first. */
   const std::vector<std::string> allFolders = {"Robots/Keller/Head/", "Robots/Bodo/Body/", "Robots/Keller/Bodo/", "Locations/Lab/", "Scenarios/Match/",
-                                               "Robots/Default/", "Locations/Default/", "Scenarios/Default/", ""};
+    "Robots/Default/", "Locations/Default/", "Scenarios/Default/", ""};
 
   /** Writes "<folder>name" with origin = the folder into every folder. */
   void writeEverywhere(const TempDir& dir, const std::string& name, const std::vector<std::string>& folders = allFolders)
@@ -78,8 +78,8 @@ TEST(ParameterSearchPathTest, DefaultLocationAndScenarioAreNotSearchedTwice)
   const Settings settings = robotSettings("Default", "Default");
   Global::Scope global(settings, "/cfg");
   EXPECT_EQ(File::getConfigSearchPath(),
-            (std::vector<std::string>{"/cfg/Robots/Keller/Head/", "/cfg/Robots/Bodo/Body/", "/cfg/Robots/Keller/Bodo/", "/cfg/Robots/Default/",
-                                      "/cfg/Locations/Default/", "/cfg/Scenarios/Default/", "/cfg/"}));
+    (std::vector<std::string>{"/cfg/Robots/Keller/Head/", "/cfg/Robots/Bodo/Body/", "/cfg/Robots/Keller/Bodo/", "/cfg/Robots/Default/",
+      "/cfg/Locations/Default/", "/cfg/Scenarios/Default/", "/cfg/"}));
 }
 
 TEST(ParameterSearchPathTest, FirstHitWinsFileByFile)
@@ -236,7 +236,7 @@ TEST(ParameterSearchPathTest, SettingsFile)
 {
   TempDir dir;
   writeFile(dir / "Config/settings.cfg",
-            "teamNumber = 5;\nteamPort = 10005;\nteamColor = red;\nplayerNumber = 2;\nlocation = Lab;\nscenario = Match;\nmagicNumber = 7;\n");
+    "teamNumber = 5;\nteamPort = 10005;\nteamColor = red;\nplayerNumber = 2;\nlocation = Lab;\nscenario = Match;\nmagicNumber = 7;\n");
   const Settings settings = Settings::load(dir / "Config");
   EXPECT_EQ(settings.teamNumber, 5);
   EXPECT_EQ(settings.teamPort, 10005);

@@ -85,18 +85,18 @@ namespace
   void writeConfig(const TempDir& dir)
   {
     writeFile(dir / "Config/Scenarios/Default/threads.cfg",
-              "defaultRepresentations = [];\n"
-              "threads = [\n"
-              "  {\n"
-              "    name = Cognition; priority = 1; debugReceiverSize = 0; debugSenderSize = 0; debugSenderInfrastructureSize = 0;\n"
-              "    executionUnit = Cognition;\n"
-              "    representationProviders = [\n"
-              "      {representation = TestFwSbsSum; provider = TestFwSbsObserver;},\n"
-              "      {representation = TestFwSbsCount; provider = TestFwSbsCounter;},\n"
-              "      {representation = TestFwSbsScaled; provider = TestFwSbsScaler;},\n"
-              "    ];\n"
-              "  },\n"
-              "];\n");
+      "defaultRepresentations = [];\n"
+      "threads = [\n"
+      "  {\n"
+      "    name = Cognition; priority = 1; debugReceiverSize = 0; debugSenderSize = 0; debugSenderInfrastructureSize = 0;\n"
+      "    executionUnit = Cognition;\n"
+      "    representationProviders = [\n"
+      "      {representation = TestFwSbsSum; provider = TestFwSbsObserver;},\n"
+      "      {representation = TestFwSbsCount; provider = TestFwSbsCounter;},\n"
+      "      {representation = TestFwSbsScaled; provider = TestFwSbsScaler;},\n"
+      "    ];\n"
+      "  },\n"
+      "];\n");
     writeFile(dir / "Config/Scenarios/Default/testFwSbsCounter.cfg", "step = 1;\n");
     writeFile(dir / "Config/Scenarios/Default/testFwSbsScaler.cfg", "factor = 3;\n");
     writeFile(dir / "Config/Robots/Alpha/Head/testFwSbsCounter.cfg", "step = 2;\n");
@@ -108,8 +108,7 @@ namespace
   class Robot
   {
   public:
-    Robot(const std::string& configDirectory, const std::string& head, const std::string& location) :
-      configDirectory(configDirectory)
+    Robot(const std::string& configDirectory, const std::string& head, const std::string& location) : configDirectory(configDirectory)
     {
       settings.headName = head;
       settings.location = location;

@@ -231,7 +231,7 @@ namespace
 
   private:
     SkillImplementationDescriptor descriptor{"TestFwSkChoiceB", []() -> SkillImplementationBase* { return new TestFwSkChoiceB; },
-                                             &TestFwSkChoiceB::getSkillInfo, &TestFwSkChoiceB::getImplements};
+      &TestFwSkChoiceB::getSkillInfo, &TestFwSkChoiceB::getImplements};
   };
 
   STREAMABLE(TestFwSkImplementationChoice,
@@ -598,15 +598,15 @@ TEST_F(SkillTest, ListingUnknownSkillsOrImplementationsIsAnError)
   Blackboard other;
   Blackboard::Scope scope(other);
   EXPECT_EQ(errorOf<std::runtime_error>([] { SkillRegistry registry({{"TestFwSkChoice", "TestFwSkWalkImpl"}}, "skills.cfg"); }),
-            "skills.cfg: 'TestFwSkWalkImpl' does not implement skill 'TestFwSkChoice'");
+    "skills.cfg: 'TestFwSkWalkImpl' does not implement skill 'TestFwSkChoice'");
   EXPECT_EQ(errorOf<std::runtime_error>([] { SkillRegistry registry({{"TestFwSkChoice", "TestFwSkChoiceC"}}, "skills.cfg"); }),
-            "skills.cfg: 'TestFwSkChoiceC' does not implement skill 'TestFwSkChoice'");
+    "skills.cfg: 'TestFwSkChoiceC' does not implement skill 'TestFwSkChoice'");
   EXPECT_EQ(errorOf<std::runtime_error>([] {
-              SkillRegistry registry({{"TestFwSkChoice", "TestFwSkChoiceA"}, {"TestFwSkNoSuchSkill", "X"}}, "skills.cfg");
-            }),
-            "skills.cfg: skill 'TestFwSkNoSuchSkill' has no implementation");
+    SkillRegistry registry({{"TestFwSkChoice", "TestFwSkChoiceA"}, {"TestFwSkNoSuchSkill", "X"}}, "skills.cfg");
+  }),
+    "skills.cfg: skill 'TestFwSkNoSuchSkill' has no implementation");
   EXPECT_EQ(errorOf<std::runtime_error>([] { SkillRegistry registry({{"TestFwSkUnimplemented", "X"}}, "skills.cfg"); }),
-            "skills.cfg: skill 'TestFwSkUnimplemented' has no implementation");
+    "skills.cfg: skill 'TestFwSkUnimplemented' has no implementation");
 }
 
 TEST_F(SkillTest, MalformedSkillsCfg)

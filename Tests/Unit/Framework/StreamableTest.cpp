@@ -146,13 +146,14 @@ TEST(StreamableTest, WritesAttributesInDeclarationOrderAndNoHeaderMembers)
   h.noInitFloat = 0.25f;
   const std::string text = writeCfg(h);
   const char* const expectedOrder[] = {"count = 3;", "mode = active;", "yRange = {", "small = 7;", "list = [1, 2];", "triple = [4, 5, 6];",
-                                       "position = {", "text = two words;", "angle = 30", "noInitFloat = 0.25;", "noInitString = \"\";",
-                                       "noInitVector = [];"};
+    "position = {", "text = two words;", "angle = 30", "noInitFloat = 0.25;", "noInitString = \"\";",
+    "noInitVector = [];"};
   std::size_t position = 0;
   for(const char* expected : expectedOrder)
   {
     const std::size_t found = text.find(expected, position);
-    ASSERT_NE(found, std::string::npos) << expected << " missing after position " << position << " in\n" << text;
+    ASSERT_NE(found, std::string::npos) << expected << " missing after position " << position << " in\n"
+                                        << text;
     position = found;
   }
   EXPECT_EQ(text.find("cache"), std::string::npos) << text;
@@ -164,7 +165,8 @@ TEST(StreamableTest, AttributesWithoutInitialiserAreRead)
   TestFwStHeader h;
   readCfg("count = -4; mode = broken; yRange = {min = -1; max = 1.5;}; small = 255; list = []; triple = [7, 8, 9];\n"
           "position = {x = 3; y = 4;}; text = \"a;b\"; angle = 90deg; noInitFloat = 1e-3; noInitString = hello;\n"
-          "noInitVector = [1.5, -2.5,];", h);
+          "noInitVector = [1.5, -2.5,];",
+    h);
   EXPECT_EQ(h.count, -4);
   EXPECT_EQ(h.mode, TestFwStHeader::broken);
   EXPECT_EQ(h.yRange, Rangef(-1.f, 1.5f));

@@ -130,7 +130,7 @@ TEST(AngleTest, NormalizeResultIsAlwaysInRange)
   // Values next to the boundaries of each turn, where rounding could land on pi.
   for(int k = -20; k <= 20; ++k)
     for(const float v : {std::nextafter(-pi + static_cast<float>(k) * pi2, -1e9f), std::nextafter(pi + static_cast<float>(k) * pi2, 1e9f),
-                         -pi + static_cast<float>(k) * pi2, pi + static_cast<float>(k) * pi2})
+          -pi + static_cast<float>(k) * pi2, pi + static_cast<float>(k) * pi2})
       ASSERT_TRUE(inNormalRange(Angle::normalize(v))) << v;
   EXPECT_TRUE(inNormalRange(Angle::normalize(std::nextafter(-pi, -4.f))));
 }

@@ -13,7 +13,12 @@ static_assert(sqr(3) == 9, "sqr is constexpr");
 
 namespace
 {
-  enum Flag { first, second, third };
+  enum Flag
+  {
+    first,
+    second,
+    third
+  };
 }
 
 TEST(BHMathTest, Sgn)

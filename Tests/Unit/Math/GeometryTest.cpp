@@ -214,7 +214,7 @@ TEST(GeometryTest, PointInsidePolygon)
 {
   // An L shape: the notch at the top right is outside.
   const std::vector<Vector3f> l = {Vector3f(0.f, 0.f, 0.f), Vector3f(4.f, 0.f, 0.f), Vector3f(4.f, 2.f, 0.f), Vector3f(2.f, 2.f, 0.f),
-                                   Vector3f(2.f, 4.f, 0.f), Vector3f(0.f, 4.f, 0.f)};
+    Vector3f(2.f, 4.f, 0.f), Vector3f(0.f, 4.f, 0.f)};
   EXPECT_TRUE(Geometry::isPointInsidePolygon(Vector3f(1.f, 3.f, 0.f), l));
   EXPECT_TRUE(Geometry::isPointInsidePolygon(Vector3f(3.f, 1.f, 7.f), l));
   EXPECT_FALSE(Geometry::isPointInsidePolygon(Vector3f(3.f, 3.f, 0.f), l));
@@ -322,5 +322,5 @@ TEST(GeometryTest, MathTypesAreStreamableAttributes)
   MathTest::RecordingOut out;
   out << attributes;
   EXPECT_EQ(out.text.str(), "{pose={rotation=a0.5;translation={x=1;y=2;};};angles={min=a-1;max=a1;};"
-            "circle={center={x=3;y=4;};radius=5;};line={base={x=0;y=1;};direction={x=2;y=0;};};}");
+                            "circle={center={x=3;y=4;};radius=5;};line={base={x=0;y=1;};direction={x=2;y=0;};};}");
 }

@@ -11,8 +11,7 @@
 #include <type_traits>
 
 static_assert(std::is_base_of<Streamable, Rangef>::value, "Range is streamable");
-static_assert(std::is_same<Rangea, Range<Angle>>::value && std::is_same<Rangei, Range<int>>::value
-              && std::is_same<Rangeuc, Range<unsigned char>>::value, "aliases");
+static_assert(std::is_same<Rangea, Range<Angle>>::value && std::is_same<Rangei, Range<int>>::value && std::is_same<Rangeuc, Range<unsigned char>>::value, "aliases");
 
 TEST(RangeTest, DefaultRangeIsEmpty)
 {

@@ -272,9 +272,9 @@ TEST(BehaviorStatusTest, ActivitiesAndDefaults)
   EXPECT_EQ(status.walkingTo, Vector2f::Zero());
   EXPECT_FALSE(status.searchesForBall());
   EXPECT_EQ(names<BehaviorStatus::Activity>(),
-            (std::vector<std::string>{"unknown", "afterInterceptBall", "fallen", "finished", "initial", "lookAroundAfterPenalty", "set",
-                                      "codeReleaseKickAtGoal", "codeReleasePositionForKickOff", "calibrationFinished",
-                                      "goalkeeper", "defender", "striker", "supporter", "mcsdaDefender"}));
+    (std::vector<std::string>{"unknown", "afterInterceptBall", "fallen", "finished", "initial", "lookAroundAfterPenalty", "set",
+      "codeReleaseKickAtGoal", "codeReleasePositionForKickOff", "calibrationFinished",
+      "goalkeeper", "defender", "striker", "supporter", "mcsdaDefender"}));
 }
 
 TEST(PlayerRoleTest, Roles)
@@ -344,8 +344,7 @@ TEST(TeamDataTest, EstimatedPosition)
 TEST(ObstacleTest, TypesAndConstructors)
 {
   EXPECT_EQ(Obstacle::getRobotDepth(), 80.f);
-  EXPECT_EQ(names<Obstacle::Type>(), (std::vector<std::string>{"goalpost", "unknown", "someRobot", "opponent", "teammate",
-                                                               "fallenSomeRobot", "fallenOpponent", "fallenTeammate"}));
+  EXPECT_EQ(names<Obstacle::Type>(), (std::vector<std::string>{"goalpost", "unknown", "someRobot", "opponent", "teammate", "fallenSomeRobot", "fallenOpponent", "fallenTeammate"}));
   Obstacle robot(Matrix2f::Identity(), Vector2f(1000.f, 0.f), 5u, Obstacle::opponent);
   EXPECT_EQ(robot.lastSeen, 5u);
   EXPECT_EQ(robot.velocity, Vector2f::Zero());
@@ -429,7 +428,7 @@ TEST(MotionRequestTest, DefaultsAndIsWalking)
   EXPECT_TRUE(request.turnKickAllowed);
   EXPECT_FALSE(request.isWalking());
   for(MotionRequest::Motion motion : {MotionRequest::walkAtAbsoluteSpeed, MotionRequest::walkAtRelativeSpeed, MotionRequest::walkToPose,
-                                      MotionRequest::walkToBallAndKick, MotionRequest::dribble, MotionRequest::replayWalk})
+        MotionRequest::walkToBallAndKick, MotionRequest::dribble, MotionRequest::replayWalk})
   {
     request.motion = motion;
     EXPECT_TRUE(request.isWalking()) << TypeRegistry::getEnumName(motion);
@@ -469,13 +468,13 @@ TEST(MotionInfoTest, Queries)
 TEST(EnumerationsTest, ElementLists)
 {
   EXPECT_EQ(names<KickInfo::KickType>(),
-            (std::vector<std::string>{"forwardFastRight", "forwardFastLeft", "forwardFastRightLong", "forwardFastLeftLong",
-                                      "walkForwardsRight", "walkForwardsLeft", "walkForwardsRightLong", "walkForwardsLeftLong",
-                                      "walkSidewardsRightFootToRight", "walkSidewardsLeftFootToLeft", "walkTurnRightFootToLeft",
-                                      "walkTurnLeftFootToRight", "walkForwardStealBallLeft", "walkForwardStealBallRight",
-                                      "walkForwardsRightAlternative", "walkForwardsLeftAlternative", "newKick"}));
+    (std::vector<std::string>{"forwardFastRight", "forwardFastLeft", "forwardFastRightLong", "forwardFastLeftLong",
+      "walkForwardsRight", "walkForwardsLeft", "walkForwardsRightLong", "walkForwardsLeftLong",
+      "walkSidewardsRightFootToRight", "walkSidewardsLeftFootToLeft", "walkTurnRightFootToLeft",
+      "walkTurnLeftFootToRight", "walkForwardStealBallLeft", "walkForwardStealBallRight",
+      "walkForwardsRightAlternative", "walkForwardsLeftAlternative", "newKick"}));
   EXPECT_EQ(names<Interception::Method>(),
-            (std::vector<std::string>{"stand", "genuflectFromSitting", "genuflectStandDefender", "genuflectStand", "jumpLeft", "jumpRight", "walk"}));
+    (std::vector<std::string>{"stand", "genuflectFromSitting", "genuflectStandDefender", "genuflectStand", "jumpLeft", "jumpRight", "walk"}));
   EXPECT_EQ(names<Arms::Arm>(), (std::vector<std::string>{"left", "right"}));
   EXPECT_EQ(Arms::bothArmsEnumSet, 3u);
   EXPECT_EQ(names<ArmKeyFrameRequest::ArmKeyFrameId>(), (std::vector<std::string>{"useDefault", "back", "raiseArm", "keeperStand", "reverse"}));
@@ -491,7 +490,7 @@ TEST(KickInfoTest, KicksKnowTheirTypes)
 {
   const KickInfo kickInfo;
   FOREACH_ENUM(KickInfo::KickType, kickType)
-    EXPECT_EQ(kickInfo[kickType].kickType, kickType);
+  EXPECT_EQ(kickInfo[kickType].kickType, kickType);
   EXPECT_EQ(KickRequest::getKickMotionFromName("kickForwardFastLong"), KickRequest::kickForwardFastLong);
   EXPECT_EQ(KickRequest::getKickMotionFromName("noSuchKick"), KickRequest::numOfKickMotionIDs);
 }

@@ -77,7 +77,8 @@ TEST(RobotPoseTest, ReadingUpdatesTheInverse)
                      "translation = {x = -3000; y = 1000;};\n"
                      "quality = okay;\n"
                      "covariance = {cols = [{x = 4; y = 0; z = 0;}, {x = 0; y = 9; z = 0;}, {x = 0; y = 0; z = 1;}];};\n"
-                     "timestampLastJump = 1234;\n", "robotPose.cfg");
+                     "timestampLastJump = 1234;\n",
+    "robotPose.cfg");
   RobotPose pose;
   stream >> pose;
   EXPECT_FLOAT_EQ(pose.rotation, pi_4);
@@ -115,7 +116,8 @@ TEST(RobotPoseTest, GroundTruthRobotPose)
   expectConsistent(pose);
   InMapString in("rotation = 0; translation = {x = 5; y = 6;}; quality = superb;\n"
                  "covariance = {cols = [{x = 1; y = 0; z = 0;}, {x = 0; y = 1; z = 0;}, {x = 0; y = 0; z = 1;}];};\n"
-                 "timestampLastJump = 0; timestamp = 99;\n", "groundTruth.cfg");
+                 "timestampLastJump = 0; timestamp = 99;\n",
+    "groundTruth.cfg");
   in >> pose;
   EXPECT_EQ(pose.timestamp, 99u);
   EXPECT_EQ(pose.inversePose, Pose2f(0.f, -5.f, -6.f));

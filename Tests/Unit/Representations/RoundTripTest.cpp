@@ -186,7 +186,8 @@ namespace
   }
 }
 
-template<typename T> class RoundTripTest : public ::testing::Test {};
+template<typename T> class RoundTripTest : public ::testing::Test
+{};
 
 using Representations = ::testing::Types<
   ActivationGraph, TeamActivationGraph, BehaviorStatus, FieldBall, KickoffState, PlayerRole, TeamBehaviorStatus,
@@ -265,7 +266,7 @@ TEST(RoundTripTest, StreamedAttributeNames)
   // B-Human's names, so that .cfg and log files of both trees agree.
   const std::string gameInfo = write(GameInfo());
   for(const char* name : {"packetNumber", "competitionPhase", "competitionType", "gamePhase", "state", "setPlay",
-                          "firstHalf", "kickingTeam", "secsRemaining", "secondaryTime", "timeLastPacketReceived"})
+        "firstHalf", "kickingTeam", "secsRemaining", "secondaryTime", "timeLastPacketReceived"})
     EXPECT_NE(gameInfo.find(std::string(name) + " = "), std::string::npos) << name;
   EXPECT_EQ(gameInfo.find("header"), std::string::npos);
   EXPECT_EQ(gameInfo.find("teams"), std::string::npos);

@@ -28,9 +28,8 @@ namespace
   }
 }
 
-BehaviorControl::BehaviorControl() :
-  theArmMotionRequest(Blackboard::getInstance().alloc<ArmMotionRequest>("ArmMotionRequest")),
-  theMotionRequest(Blackboard::getInstance().alloc<MotionRequest>("MotionRequest"))
+BehaviorControl::BehaviorControl() : theArmMotionRequest(Blackboard::getInstance().alloc<ArmMotionRequest>("ArmMotionRequest")),
+                                     theMotionRequest(Blackboard::getInstance().alloc<MotionRequest>("MotionRequest"))
 {
   std::string skillsFile;
   const std::map<std::string, std::string> choices = loadSkillChoices(skillsFile);

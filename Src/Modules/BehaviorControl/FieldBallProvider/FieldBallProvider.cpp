@@ -56,7 +56,7 @@ void FieldBallProvider::update(FieldBall& fieldBall)
 
   const Vector2f& p = fieldBall.positionOnField;
   fieldBall.isInsideOwnPenaltyArea = p.x() >= theFieldDimensions.xPosOwnGroundLine && p.x() <= theFieldDimensions.xPosOwnPenaltyArea &&
-                                     p.y() >= theFieldDimensions.yPosRightPenaltyArea && p.y() <= theFieldDimensions.yPosLeftPenaltyArea;
+    p.y() >= theFieldDimensions.yPosRightPenaltyArea && p.y() <= theFieldDimensions.yPosLeftPenaltyArea;
   if(fieldBall.isInsideOwnPenaltyArea)
     fieldBall.distanceToOwnPenaltyArea = 0.f;
   else

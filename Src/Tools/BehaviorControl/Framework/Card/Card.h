@@ -36,7 +36,8 @@ protected:
 };
 
 /** The cards of one robot (all types registered with MAKE_CARD). */
-class CardRegistry : public CardRegistryOf<CardRegistry> {};
+class CardRegistry : public CardRegistryOf<CardRegistry>
+{};
 
 #define MCSDA_PP_CARD(Name, CardClass, folder, ...) \
   namespace Name##Card \
@@ -59,7 +60,7 @@ class CardRegistry : public CardRegistryOf<CardRegistry> {};
       MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, dependencies, __VA_ARGS__) \
     } \
     template<typename T> static CardBase* mcsdaCreate() { return new T; } \
-  \
+\
   protected: \
     MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, ref, __VA_ARGS__) \
   }

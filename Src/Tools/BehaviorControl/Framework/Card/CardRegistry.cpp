@@ -65,4 +65,3 @@ void CardRegistryBase::postProcess()
   for(auto& card : cards)
     card->postProcess();
 }
-

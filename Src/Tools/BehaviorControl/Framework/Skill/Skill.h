@@ -50,7 +50,7 @@
     { \
       MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, implements, __VA_ARGS__) \
     } \
-  \
+\
   protected: \
     MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, ref, __VA_ARGS__) \
   }

@@ -32,7 +32,7 @@ class AfterInterceptBallCard : public AfterInterceptBallCardBase
       return false;
     const KeyframeMotionRequest::KeyframeMotionID motion = theMotionRequest.keyframeMotionRequest.keyframeMotion;
     return motion == KeyframeMotionRequest::genuflectFromSitting || motion == KeyframeMotionRequest::genuflectStand ||
-           motion == KeyframeMotionRequest::genuflectStandDefender || motion == KeyframeMotionRequest::keeperJumpLeft;
+      motion == KeyframeMotionRequest::genuflectStandDefender || motion == KeyframeMotionRequest::keeperJumpLeft;
   }
 
   bool postconditions() const override

@@ -29,7 +29,7 @@ class GoToBallAndDribbleImpl : public GoToBallAndDribbleImplBase
     theRecordTargetAndSpeedSkill(dribblePose.translation, 1.f);
     theGoToBallHeadControlSkill(dribblePose.translation.norm());
     theDribbleSkill(p.targetDirection, Pose2f(1.f, 1.f, 1.f), MotionRequest::ObstacleAvoidance(), p.alignPrecisely, p.kickPower,
-                    p.preStepAllowed, p.turnKickAllowed, p.directionPrecision);
+      p.preStepAllowed, p.turnKickAllowed, p.directionPrecision);
   }
 };
 

@@ -46,9 +46,9 @@ class GoToBallAndKickImpl : public GoToBallAndKickImplBase
     const Pose2f kickPose(p.targetDirection, theFieldBall.endPositionRelative);
     theRecordTargetAndSpeedSkill(kickPose.translation, 1.f);
     theGoToBallHeadControlSkill(kickPose.translation.norm(), /* lookAtKickTarget: */ true,
-                                /* kickTargetRelative: */ theFieldBall.endPositionRelative + Vector2f(kickLength(p.length), 0.f).rotated(p.targetDirection));
+      /* kickTargetRelative: */ theFieldBall.endPositionRelative + Vector2f(kickLength(p.length), 0.f).rotated(p.targetDirection));
     theWalkToBallAndKickSkill(p.targetDirection, p.kickType, p.alignPrecisely, kickLengthToPower(p.kickType, p.length), p.speed,
-                              MotionRequest::ObstacleAvoidance(), p.preStepAllowed, p.turnKickAllowed, p.directionPrecision);
+      MotionRequest::ObstacleAvoidance(), p.preStepAllowed, p.turnKickAllowed, p.directionPrecision);
   }
 
   void reset(const GoToBallAndKick&) override
@@ -72,7 +72,8 @@ class GoToBallAndKickImpl : public GoToBallAndKickImplBase
   static float kickLengthToPower(KickInfo::KickType kickType, float length)
   {
     if(kickType == KickInfo::forwardFastRight || kickType == KickInfo::forwardFastLeft)
-      return length < 1000.f ? 0.f : length > 6000.f ? 1.f : (length - 1000.f) / 5000.f;
+      return length < 1000.f ? 0.f : length > 6000.f ? 1.f
+                                                     : (length - 1000.f) / 5000.f;
     return 1.f;
   }
 

@@ -58,7 +58,7 @@ class WalkPotentialFieldImpl : public WalkPotentialFieldImplBase
       walkAngle = p.useRotation ? Angle(p.rotation) : ballAngle;
 
     theWalkToPointSkill(Pose2f(walkAngle, targetRelative), 1.f, /* rough: */ false, /* disableObstacleAvoidance: */ false,
-                        /* disableAligning: */ std::abs(walkAngle) > 10_deg || p.useRotation);
+      /* disableAligning: */ std::abs(walkAngle) > 10_deg || p.useRotation);
   }
 
   /**
