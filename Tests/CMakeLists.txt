@@ -11,6 +11,7 @@ target_link_libraries(mcsda_tests PRIVATE mcsda_tools mcsda_host mcsda_plugin GT
 target_include_directories(mcsda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mcsda_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 gtest_discover_tests(mcsda_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+add_subdirectory(Benchmarks)
 
 # The compatibility fixture: a card, a module and a representation written only against the
 # B-Human 2021 API, at B-Human paths under Compat/Src, in a binary of their own (their cards and
