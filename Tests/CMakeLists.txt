@@ -56,3 +56,9 @@ set_tests_properties(App.SelfCheckPasses PROPERTIES PASS_REGULAR_EXPRESSION "sel
 add_test(NAME App.SelfCheckReportsBrokenConfig
   COMMAND ${CMAKE_COMMAND} -DMCSDA=$<TARGET_FILE:mcsda> -DCONFIG=${CMAKE_SOURCE_DIR}/Config
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/BrokenConfig -P ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/selfCheckBrokenConfig.cmake)
+
+# Our shipped scenes pass "mcsda scene check" (exit code 0, no warnings printed).
+foreach(scene Game5vs5 Game1vs1)
+  add_test(NAME App.SceneCheck.${scene} COMMAND mcsda scene check ${CMAKE_SOURCE_DIR}/Config/Scenes/${scene}.ros2)
+  set_tests_properties(App.SceneCheck.${scene} PROPERTIES FAIL_REGULAR_EXPRESSION "warning")
+endforeach()
