@@ -45,7 +45,7 @@ namespace
       {"Rotation", C::rotation, {"ref", "x", "y", "z"}, {}, {}, setOnly},
       {"Axis", C::axis, {"ref", "x", "y", "z"}, {}, {"cfm", "erp"}, {C::set, C::deflection, C::motor}},
       {"Deflection", C::deflection, {"ref", "min", "max", "init", "isActive"}, {"min", "max"}, {"stopCFM", "stopERP"}, setOnly},
-      {"ServoMotor", C::motor, {"ref", "maxVelocity", "maxForce", "p", "i", "d"}, {"maxVelocity", "maxForce", "p"}, {}, setOnly},
+      {"ServoMotor", C::motor, {"ref", "maxVelocity", "maxForce", "p", "i", "d"}, {"maxVelocity", "maxForce", "p"}, {"delay"}, setOnly},
       {"VelocityMotor", C::motor, {"ref", "maxVelocity", "maxForce"}, {"maxVelocity", "maxForce"}, {}, setOnly},
       {"PT2Motor", C::motor, {"ref", "T", "D", "K", "V", "F"}, {"T", "D", "K", "V", "F"}, {}, setOnly},
       {"Mass", C::mass, {"name", "ref"}, {}, {}, massChildren},

@@ -209,7 +209,8 @@ std::optional<SceneColor> SceneUnits::parseColor(std::string_view text)
     text.remove_prefix(comma + 1);
   }
   parts.push_back(text);
-  if(parts.size() != (withAlpha ? 4u : 3u))
+  // B-Human's own scenes also write rgba(r,g,b) without alpha (opaque), so that is accepted too.
+  if(parts.size() != 3u && !(withAlpha && parts.size() == 4u))
     return std::nullopt;
   SceneColor color;
   float* const channels[3] = {&color.r, &color.g, &color.b};
@@ -220,7 +221,7 @@ std::optional<SceneColor> SceneUnits::parseColor(std::string_view text)
       return std::nullopt;
     *channels[i] = *channel;
   }
-  if(withAlpha)
+  if(parts.size() == 4u)
   {
     std::string_view alphaText = trim(parts[3]);
     const std::optional<float> alpha = takeNumber(alphaText);

@@ -125,6 +125,12 @@ TEST(SceneUnitsTest, RgbColors)
   ASSERT_TRUE(alpha);
   EXPECT_FLOAT_EQ(alpha->g, 1.f);
   EXPECT_FLOAT_EQ(alpha->a, 0.25f);
+  // rgba without alpha (as in B-Human's 2025 scenes) is opaque.
+  const std::optional<SceneColor> noAlpha = SceneUnits::parseColor("rgba(40%, 40%, 40%)");
+  ASSERT_TRUE(noAlpha);
+  EXPECT_FLOAT_EQ(noAlpha->r, 0.4f);
+  EXPECT_FLOAT_EQ(noAlpha->a, 1.f);
+  EXPECT_FALSE(SceneUnits::parseColor("rgba(0, 0)"));
   EXPECT_FALSE(SceneUnits::parseColor("rgb(256, 0, 0)"));
   EXPECT_FALSE(SceneUnits::parseColor("rgb(0, 0)"));
   EXPECT_FALSE(SceneUnits::parseColor("rgb(0, 0, 0, 1)"));
