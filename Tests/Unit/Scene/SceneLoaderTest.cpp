@@ -197,6 +197,17 @@ TEST(SceneLoaderTest, HingesWithAxisDeflectionAndMotor)
   EXPECT_EQ(model.jointCount(0), 1);
 }
 
+TEST(SceneLoaderTest, ServoDelayOfTheNewerEngineIsSkippedWithAWarning)
+{
+  const SceneModel model = load(scene(massBody("torso", "<Hinge name=\"Knee\"><Axis y=\"1\">"
+                                                        "<ServoMotor maxVelocity=\"15\" maxForce=\"15\" p=\"50\" d=\"3\" delay=\"0.01\"/></Axis>" +
+      massBody("Shin") + "</Hinge>")));
+  ASSERT_EQ(model.joints().size(), 1u);
+  EXPECT_FLOAT_EQ(model.joints()[0].motor.p, 50.f);
+  ASSERT_EQ(model.warnings().size(), 1u);
+  EXPECT_EQ(model.warnings()[0], "main.ros2:3: attribute 'delay' of <ServoMotor> is used only by another physics engine; skipped");
+}
+
 TEST(SceneLoaderTest, MassesCombineIntoTheBody)
 {
   const SceneModel model = load(scene("<Body name=\"b\"><BoxMass value=\"1\" width=\"1\" height=\"1\" depth=\"1\"><Translation x=\"1\"/></BoxMass>"
