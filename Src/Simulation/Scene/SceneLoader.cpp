@@ -718,6 +718,21 @@ namespace
       return builder.addMaterial(material);
     }
 
+    /** The fields that geometries and appearances share: name, path, object, poses, dimensions, location. */
+    template<typename Shape> void fillShape(Shape& shape, const SceneXmlElement& element, const Instance& instance, const Context& context, int depth)
+    {
+      shape.name = instance.name();
+      shape.path = childPath(context, shape.name);
+      shape.object = context.object;
+      shape.localPose = context.frame * localPose(instance, depth);
+      shape.pose = context.objectPose * shape.localPose;
+      shape.width = nonNegative(instance, "width", Q::length, 0.f);
+      shape.height = nonNegative(instance, "height", Q::length, 0.f);
+      shape.depth = nonNegative(instance, "depth", Q::length, 0.f);
+      shape.radius = nonNegative(instance, "radius", Q::length, 0.f);
+      shape.location = location(element);
+    }
+
     void buildGeometry(const SceneXmlElement& element, const Instance& parent, const Context& context, int depth)
     {
       Instance instance;
@@ -727,19 +742,10 @@ namespace
         {"SphereGeometry", SceneGeometry::sphere}, {"CylinderGeometry", SceneGeometry::cylinder}, {"CapsuleGeometry", SceneGeometry::capsule}};
       SceneGeometry geometry;
       geometry.kind = kinds.at(element.type->name);
-      geometry.name = instance.name();
-      geometry.path = childPath(context, geometry.name);
-      geometry.object = context.object;
+      fillShape(geometry, element, instance, context, depth);
       geometry.parent = context.geometry;
-      geometry.localPose = context.frame * localPose(instance, depth);
-      geometry.pose = context.objectPose * geometry.localPose;
-      geometry.width = nonNegative(instance, "width", Q::length, 0.f);
-      geometry.height = nonNegative(instance, "height", Q::length, 0.f);
-      geometry.depth = nonNegative(instance, "depth", Q::length, 0.f);
-      geometry.radius = nonNegative(instance, "radius", Q::length, 0.f);
       geometry.hasColor = instance.attribute("color") != nullptr;
       geometry.color = color(instance, "color", geometry.color);
-      geometry.location = location(element);
       for(const SceneXmlElement* child : instance.children)
         if(child->type->elementClass == C::material)
           geometry.material = buildMaterial(*child, instance, depth + 1);
@@ -932,17 +938,8 @@ namespace
         {"ComplexAppearance", SceneAppearance::complex}};
       SceneAppearance appearance;
       appearance.kind = kinds.at(element.type->name);
-      appearance.name = instance.name();
-      appearance.path = childPath(context, appearance.name);
-      appearance.object = context.object;
+      fillShape(appearance, element, instance, context, depth);
       appearance.parent = context.appearance;
-      appearance.localPose = context.frame * localPose(instance, depth);
-      appearance.pose = context.objectPose * appearance.localPose;
-      appearance.width = nonNegative(instance, "width", Q::length, 0.f);
-      appearance.height = nonNegative(instance, "height", Q::length, 0.f);
-      appearance.depth = nonNegative(instance, "depth", Q::length, 0.f);
-      appearance.radius = nonNegative(instance, "radius", Q::length, 0.f);
-      appearance.location = location(element);
       for(const SceneXmlElement* child : instance.children)
         if(child->type->elementClass == C::surface)
         {

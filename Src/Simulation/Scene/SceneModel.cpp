@@ -29,32 +29,28 @@ int SceneModel::findObject(const std::string& path) const
   return target && target->kind == ScenePathTarget::object ? target->index : -1;
 }
 
-float SceneModel::friction(int materialA, int materialB) const
+float SceneModel::pairValue(int materialA, int materialB, std::vector<std::pair<std::string, float>> SceneMaterial::*entries, float fallback) const
 {
   if(materialA < 0 || materialB < 0)
-    return 1.f;
+    return fallback;
   const SceneMaterial& a = materialList[materialA];
   const SceneMaterial& b = materialList[materialB];
-  const float* ab = entryFor(a.friction, b.name);
-  const float* ba = entryFor(b.friction, a.name);
+  const float* ab = entryFor(a.*entries, b.name);
+  const float* ba = entryFor(b.*entries, a.name);
   if(ab && ba)
     return (*ab + *ba) * 0.5f;
   return ab ? *ab : ba ? *ba
-                       : 1.f;
+                       : fallback;
+}
+
+float SceneModel::friction(int materialA, int materialB) const
+{
+  return pairValue(materialA, materialB, &SceneMaterial::friction, 1.f);
 }
 
 float SceneModel::rollingFriction(int materialA, int materialB) const
 {
-  if(materialA < 0 || materialB < 0)
-    return 0.f;
-  const SceneMaterial& a = materialList[materialA];
-  const SceneMaterial& b = materialList[materialB];
-  const float* ab = entryFor(a.rollingFriction, b.name);
-  const float* ba = entryFor(b.rollingFriction, a.name);
-  if(ab && ba)
-    return (*ab + *ba) * 0.5f;
-  return ab ? *ab : ba ? *ba
-                       : 0.f;
+  return pairValue(materialA, materialB, &SceneMaterial::rollingFriction, 0.f);
 }
 
 int SceneModel::findMaterial(const std::string& name) const

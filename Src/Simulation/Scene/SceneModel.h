@@ -72,6 +72,9 @@ public:
   std::optional<std::string> variable(int object, const std::string& name) const;
 
 private:
+  /** A per-pair coefficient: the mean of both materials' entries for each other, one of them, or fallback. */
+  float pairValue(int materialA, int materialB, std::vector<std::pair<std::string, float>> SceneMaterial::*entries, float fallback) const;
+
   friend class SceneModelBuilder;
 
   SceneSettings sceneSettings;

@@ -82,18 +82,18 @@ void BehaviorControl::beforeUpdates()
   cardRegistry->postProcess();
   skillRegistry->postProcess();
 
-  activationGraph.graph.clear();
+}
+
+void BehaviorControl::update(ActivationGraph& graph)
+{
+  // The cards played in this frame (beforeUpdates() ran just before).
+  graph.graph.clear();
   for(const CardActivation& activation : cardRegistry->activations)
   {
     ActivationGraph::Node node;
     node.option = activation.card;
     node.depth = activation.depth;
     node.state = activation.state ? activation.state : "";
-    activationGraph.graph.push_back(node);
+    graph.graph.push_back(node);
   }
-}
-
-void BehaviorControl::update(ActivationGraph& graph)
-{
-  graph = activationGraph;
 }

@@ -68,7 +68,6 @@ private:
   Skills::ActivitySkill* theActivitySkill = nullptr; /**< For penalised robots. */
   Skills::LookForwardSkill* theLookForwardSkill = nullptr;
   Skills::StandSkill* theStandSkill = nullptr;
-  ActivationGraph activationGraph; /**< The cards played in the last frame. */
 
   void beforeUpdates() override;
   void update(ActivationGraph& activationGraph) override;
