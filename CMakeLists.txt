@@ -21,6 +21,7 @@ option(MCSDA_BUILD_TESTS "Build the test suite" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 # The B-Human 2021 API as seen by every ring: include root Src/, Eigen, and the forced
 # include of the precompiled header, exactly as B-Human's own build does it.
@@ -73,7 +74,7 @@ file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp
   ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/*.cpp)
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
-target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2)
+target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP)
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 add_executable(mcsda ${CMAKE_SOURCE_DIR}/Src/Apps/mcsda/Main.cpp)

@@ -62,3 +62,7 @@ foreach(scene Game5vs5 Game1vs1)
   add_test(NAME App.SceneCheck.${scene} COMMAND mcsda scene check ${CMAKE_SOURCE_DIR}/Config/Scenes/${scene}.ros2)
   set_tests_properties(App.SceneCheck.${scene} PROPERTIES FAIL_REGULAR_EXPRESSION "warning")
 endforeach()
+
+# The mesh import test scene (OBJ, STL and PLY files as appearances) passes too.
+add_test(NAME App.SceneCheck.MeshImport COMMAND mcsda scene check ${CMAKE_CURRENT_SOURCE_DIR}/Data/Scenes/MeshImport.ros2)
+set_tests_properties(App.SceneCheck.MeshImport PROPERTIES FAIL_REGULAR_EXPRESSION "warning")

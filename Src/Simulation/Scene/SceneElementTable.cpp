@@ -68,6 +68,8 @@ namespace
       {"CylinderAppearance", C::appearance, {"name", "ref", "radius", "height"}, {"radius", "height"}, {}, appearanceChildren},
       {"CapsuleAppearance", C::appearance, {"name", "ref", "radius", "height"}, {"radius", "height"}, {}, appearanceChildren},
       {"ComplexAppearance", C::appearance, {"name", "ref"}, {}, {}, complexChildren},
+      // Extension of mcsda: an appearance whose mesh is an external file (see Docs/Scenes.md).
+      {"MeshAppearance", C::appearance, {"name", "ref", "href", "unit"}, {"href"}, {}, appearanceChildren},
       {"Surface", C::surface, {"name", "ref", "diffuseColor", "ambientColor", "specularColor", "emissionColor", "shininess", "diffuseTexture"}, {"diffuseColor"}, {}, setOnly},
       {"Vertices", C::vertices, {"name", "ref", "unit"}, {}, {}, setOnly, true},
       {"Normals", C::normals, {"name", "ref"}, {}, {}, setOnly, true},

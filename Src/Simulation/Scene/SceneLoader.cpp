@@ -7,6 +7,7 @@
  */
 
 #include "SceneLoader.h"
+#include "MeshFileImporter.h"
 #include "SceneError.h"
 #include "SceneModelBuilder.h"
 #include "SceneUnits.h"
@@ -185,7 +186,9 @@ namespace
       buildScene(scene);
       for(const std::string& warning : source.warnings())
         builder.addWarning(warning);
-      builder.setFiles(source.files());
+      std::vector<std::string> files = source.files();
+      files.insert(files.end(), importedFiles.begin(), importedFiles.end());
+      builder.setFiles(files);
       return builder.finish();
     }
 
@@ -928,6 +931,38 @@ namespace
       return index;
     }
 
+    /** The mesh of a <MeshAppearance>: its file, relative to the file that names it, imported once per file and unit. */
+    int importMesh(const Instance& appearance)
+    {
+      const ResolvedAttribute& href = *appearance.attribute("href");
+      if(href.value.empty())
+        fail(href, "attribute 'href' of <MeshAppearance> is empty");
+      const std::string path = (std::filesystem::path(source.files()[href.file]).parent_path() / href.value).lexically_normal().string();
+      float scale = 1.f;
+      if(const ResolvedAttribute* unit = appearance.attribute("unit"))
+      {
+        const std::optional<float> unitScale = SceneUnits::lengthScale(unit->value);
+        if(!unitScale)
+          fail(*unit, "attribute 'unit' of <MeshAppearance>: '" + unit->value + "' is not a length unit (mm, cm, dm, m, km)");
+        scale = *unitScale;
+      }
+      const auto cached = importedMeshes.find({path, scale});
+      if(cached != importedMeshes.end())
+        return cached->second;
+      try
+      {
+        MeshFileImporter::Result imported = MeshFileImporter::import(path, scale, source.fileReader());
+        const int index = builder.addMesh(std::move(imported.mesh));
+        importedMeshes.emplace(std::make_pair(path, scale), index);
+        importedFiles.push_back(path);
+        return index;
+      }
+      catch(const MeshFileImporter::Error& error)
+      {
+        fail(href, error.what());
+      }
+    }
+
     void buildAppearance(const SceneXmlElement& element, const Instance& parent, const Context& context, int depth)
     {
       Instance instance;
@@ -935,7 +970,7 @@ namespace
       ActiveMacros active(activeMacros, instance);
       static const std::map<std::string, SceneAppearance::Kind> kinds = {{"Appearance", SceneAppearance::group}, {"BoxAppearance", SceneAppearance::box},
         {"SphereAppearance", SceneAppearance::sphere}, {"CylinderAppearance", SceneAppearance::cylinder}, {"CapsuleAppearance", SceneAppearance::capsule},
-        {"ComplexAppearance", SceneAppearance::complex}};
+        {"ComplexAppearance", SceneAppearance::complex}, {"MeshAppearance", SceneAppearance::complex}};
       SceneAppearance appearance;
       appearance.kind = kinds.at(element.type->name);
       fillShape(appearance, element, instance, context, depth);
@@ -948,7 +983,9 @@ namespace
         }
       if(appearance.kind != SceneAppearance::group && !appearance.hasSurface)
         fail(element, instance.tag() + " needs a <Surface>");
-      if(appearance.kind == SceneAppearance::complex)
+      if(std::string(element.type->name) == "MeshAppearance")
+        appearance.mesh = importMesh(instance);
+      else if(appearance.kind == SceneAppearance::complex)
         appearance.mesh = buildMesh(instance, depth);
       const int index = builder.addAppearance(appearance);
       registerPath(appearance.path, {ScenePathTarget::appearance, index});
@@ -1035,6 +1072,8 @@ namespace
     std::size_t instanceCount = 0;
     std::vector<const SceneXmlElement*> activeMacros;
     std::map<std::pair<std::vector<const void*>, float>, int> meshes;
+    std::map<std::pair<std::string, float>, int> importedMeshes;
+    std::vector<std::string> importedFiles;
   };
 }
 

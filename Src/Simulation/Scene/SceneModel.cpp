@@ -3,6 +3,7 @@
  */
 
 #include "SceneModel.h"
+#include "PrimitiveTessellation.h"
 
 namespace
 {
@@ -61,12 +62,16 @@ int SceneModel::findMaterial(const std::string& name) const
   return -1;
 }
 
+std::size_t SceneModel::appearanceTriangles(const SceneAppearance& appearance) const
+{
+  return appearance.mesh >= 0 ? meshList[appearance.mesh].triangles.size() : PrimitiveTessellation::triangleCount(appearance.kind);
+}
+
 std::size_t SceneModel::triangleCount() const
 {
   std::size_t count = 0;
   for(const SceneAppearance& appearance : appearanceList)
-    if(appearance.mesh >= 0)
-      count += meshList[appearance.mesh].triangles.size();
+    count += appearanceTriangles(appearance);
   return count;
 }
 
@@ -79,8 +84,7 @@ std::size_t SceneModel::triangleCount(int object) const
   {
     const SceneAppearance& appearance = appearanceList[appearances.back()];
     appearances.pop_back();
-    if(appearance.mesh >= 0)
-      count += meshList[appearance.mesh].triangles.size();
+    count += appearanceTriangles(appearance);
     appearances.insert(appearances.end(), appearance.children.begin(), appearance.children.end());
   }
   for(const int child : o.objects)

@@ -53,10 +53,13 @@ public:
   /** The material with this name, -1 if there is none. */
   int findMaterial(const std::string& name) const;
 
-  /** The number of triangles over all appearance instances. */
+  /** The triangles of one appearance: its mesh's, or those of its tessellated primitive (see PrimitiveTessellation). */
+  std::size_t appearanceTriangles(const SceneAppearance& appearance) const;
+
+  /** The number of triangles over all appearance instances, primitives tessellated. */
   std::size_t triangleCount() const;
 
-  /** The number of triangles of the appearances in the subtree of an object (bodies behind joints included). */
+  /** The number of triangles (primitives tessellated) of the appearances in the subtree of an object (bodies behind joints included). */
   std::size_t triangleCount(int object) const;
 
   /** The sum of the masses of the bodies in the subtree of an object, kg. */

@@ -195,6 +195,7 @@ struct SceneMesh
   std::vector<Vector2f> texCoords; /**< One per vertex, or none. */
   std::vector<Triangle> triangles; /**< Counter-clockwise; quads are split into (1 2 3), (3 4 1). */
   bool smoothNormals = false; /**< Whether normals were computed (one per vertex). */
+  std::string importedFrom; /**< The mesh file of a <MeshAppearance>; empty for inline data. */
 };
 
 /** A rendering element. */

@@ -71,6 +71,9 @@ public:
 
   const std::vector<std::string>& warnings() const { return warningList; }
 
+  /** How the files are read (external mesh files are read the same way). */
+  const FileReader& fileReader() const { return reader; }
+
   /** Throws a SceneError at an element's or attribute's position. */
   [[noreturn]] void fail(int file, int line, const std::string& message) const;
   void warn(int file, int line, const std::string& message);

@@ -394,7 +394,7 @@ TEST(SceneLoaderTest, TestDataSceneFromDisk)
   EXPECT_EQ(model.robots().size(), 2u);
   EXPECT_TRUE(model.ball());
   EXPECT_EQ(model.meshes().size(), 1u);
-  EXPECT_EQ(model.triangleCount(), 2u * 12u);
+  EXPECT_EQ(model.triangleCount(), 2u * 12u + 480u); // Two robot meshes, the ball's sphere.
   EXPECT_EQ(model.lights().size(), 1u);
   EXPECT_TRUE(model.warnings().empty());
 }

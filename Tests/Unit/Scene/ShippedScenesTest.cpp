@@ -7,6 +7,7 @@
  */
 
 #include "Representations/Configuration/FieldDimensions.h"
+#include "Simulation/Scene/PrimitiveTessellation.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
@@ -251,19 +252,17 @@ TEST(ShippedScenesTest, RobotModelStaysSmall)
 {
   const SceneModel model = loadScene("Game5vs5.ros2");
   const int robot = model.robots().front().object;
-  // Primitives only (no mesh triangles); tessellated, the look stays at a few thousand triangles.
-  EXPECT_EQ(model.triangleCount(robot), 0u);
-  int spheres = 0, cylinders = 0, boxes = 0;
+  // Primitives only (no meshes): between one and three thousand triangles once tessellated.
+  std::size_t tessellated = 0;
   for(const SceneAppearance& appearance : model.appearances())
     if(appearance.object == robot)
     {
-      spheres += appearance.kind == SceneAppearance::sphere;
-      cylinders += appearance.kind == SceneAppearance::cylinder;
-      boxes += appearance.kind == SceneAppearance::box;
+      EXPECT_LT(appearance.mesh, 0);
+      tessellated += PrimitiveTessellation::triangleCount(appearance.kind);
     }
-  const int tessellated = spheres * 16 * 16 * 2 + cylinders * 16 * 4 + boxes * 12;
-  EXPECT_GT(tessellated, 0);
-  EXPECT_LT(tessellated, 3000);
+  EXPECT_EQ(model.triangleCount(robot), tessellated);
+  EXPECT_GT(tessellated, 1000u);
+  EXPECT_LT(tessellated, 3000u);
 }
 
 TEST(ShippedScenesTest, Game1vs1HasOneRobotPerTeam)
