@@ -1,0 +1,196 @@
+/**
+ * @file Apps/Commands/MatchCommand.cpp
+ *
+ * mcsda match: runs a whole game headless and prints the summary table.
+ */
+
+#include "CommandLine.h"
+#include "Platform/File.h"
+#include "Simulation/Match/Match.h"
+#include "Simulation/Match/MatchReport.h"
+#include "Simulation/Scene/SceneError.h"
+#include "Tools/Module/ModuleManager.h"
+#include "Tools/Streams/SimpleMap.h"
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+namespace
+{
+  const char* const usage =
+    "Usage: mcsda match [--scene FILE] [--seed N] [--duration S] [--home SCENARIO] [--away SCENARIO]\n"
+    "                   [--log FILE] [--json FILE] [--config DIR] [--oracle] [--quiet]\n\n"
+    "Runs a whole game headless (two halves, referee, both teams' behaviour and simulated\n"
+    "perception) and prints the summary table: score, shots, possession, touches and\n"
+    "interceptions per team and per player, and each defender's average reward.\n"
+    "  --scene FILE       the SimRobot scene (default Config/Scenes/Game5vs5.ros2)\n"
+    "  --seed N           the random seed (default 1); the same seed gives the same match\n"
+    "  --duration S       playing time of the whole game in seconds, split into two halves\n"
+    "                     (default: 2 x halfDuration of Config/Simulation/referee.cfg = 1200)\n"
+    "  --home SCENARIO    the first team's scenario, Config/Scenarios/SCENARIO (default Default)\n"
+    "  --away SCENARIO    the second team's scenario (default Default)\n"
+    "  --log FILE         write the match log (written as FILE.part, renamed when complete)\n"
+    "  --json FILE        write the statistics as JSON (atomically)\n"
+    "  --config DIR       configuration folder (default ./Config, else the source tree's)\n"
+    "  --oracle           ground-truth perception for every robot\n"
+    "  --quiet            no progress line on stderr\n"
+    "Exit code 0; 2 for bad input (with file:line messages); 130 when interrupted (Ctrl-C:\n"
+    "nothing is written).\n";
+
+  volatile std::sig_atomic_t interrupted = 0;
+
+  void onInterrupt(int)
+  {
+    interrupted = 1;
+  }
+
+  bool parseNumber(const std::string& text, long long& value)
+  {
+    try
+    {
+      std::size_t used = 0;
+      value = std::stoll(text, &used);
+      return used == text.size();
+    }
+    catch(const std::exception&)
+    {
+      return false;
+    }
+  }
+
+  void printProgress(const Match& match, double seconds)
+  {
+    const SimGameState& game = match.state().game;
+    const int half = match.model().referee.halfDuration;
+    const int played = (game.firstHalf ? 0 : half) + (half - game.timeRemaining);
+    const double fraction = half > 0 ? static_cast<double>(played) / (2.0 * half) : 1.0;
+    const int bar = static_cast<int>(fraction * 30.0);
+    std::fprintf(stderr, "\r[%-30s] %3d%%  %2d:%02d played  score %d:%d  %.1f s", std::string(static_cast<std::size_t>(std::max(0, bar)), '#').c_str(),
+      static_cast<int>(fraction * 100.0), played / 60000, played / 1000 % 60, game.score[0], game.score[1], seconds);
+    std::fflush(stderr);
+  }
+
+  int run(const std::vector<std::string>& arguments)
+  {
+    if(CommandLine::wantsHelp(arguments))
+    {
+      std::cout << usage;
+      return 0;
+    }
+    MatchSetup setup;
+    std::string config, logFile, jsonFile;
+    bool quiet = false;
+    long long duration = -1;
+    for(std::size_t i = 0; i < arguments.size(); ++i)
+    {
+      const std::string& option = arguments[i];
+      if(option == "--quiet")
+      {
+        quiet = true;
+        continue;
+      }
+      if(option == "--oracle")
+      {
+        setup.oracle = 1;
+        continue;
+      }
+      if(i + 1 >= arguments.size())
+      {
+        std::cerr << "mcsda match: '" << option << "' needs a value (see mcsda match --help)\n";
+        return CommandLine::badInput;
+      }
+      const std::string& value = arguments[++i];
+      long long number = 0;
+      if(option == "--scene")
+        setup.scene = value;
+      else if(option == "--seed" && parseNumber(value, number) && number >= 0)
+        setup.seed = static_cast<std::uint64_t>(number);
+      else if(option == "--duration" && parseNumber(value, number) && number > 0 && number <= 24 * 3600)
+        duration = number;
+      else if(option == "--home" && !value.empty())
+        setup.scenarios[0] = value;
+      else if(option == "--away" && !value.empty())
+        setup.scenarios[1] = value;
+      else if(option == "--log" && !value.empty())
+        logFile = value;
+      else if(option == "--json" && !value.empty())
+        jsonFile = value;
+      else if(option == "--config" && !value.empty())
+        config = value;
+      else
+      {
+        std::cerr << "mcsda match: bad option '" << option << " " << value << "' (see mcsda match --help)\n";
+        return CommandLine::badInput;
+      }
+    }
+    setup.configDirectory = CommandLine::configDirectory(config);
+    if(setup.scene.empty())
+      setup.scene = setup.configDirectory + "/Scenes/Game5vs5.ros2";
+    if(duration > 0)
+      setup.halfDuration = static_cast<int>(duration * 1000 / 2);
+    for(const std::string& scenario : setup.scenarios)
+      if(!File::exists(setup.configDirectory + "/Scenarios/" + scenario + "/threads.cfg") && scenario != "Default" &&
+        !File::exists(setup.configDirectory + "/Scenarios/" + scenario))
+      {
+        std::cerr << "mcsda match: no scenario '" << scenario << "' in " << setup.configDirectory << "/Scenarios\n";
+        return CommandLine::badInput;
+      }
+    (void)logFile;
+    try
+    {
+      const auto start = std::chrono::steady_clock::now();
+      Match match(setup);
+      interrupted = 0;
+      const auto previous = std::signal(SIGINT, onInterrupt);
+      unsigned nextProgress = 0;
+      while(match.step() && !interrupted)
+        if(!quiet && match.state().time >= nextProgress)
+        {
+          nextProgress = match.state().time + 30000;
+          printProgress(match, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+      std::signal(SIGINT, previous);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if(!quiet)
+      {
+        printProgress(match, seconds);
+        std::fprintf(stderr, "\n");
+      }
+      if(interrupted)
+      {
+        std::cerr << "mcsda match: interrupted at " << match.state().time / 1000 << " s of match time; nothing written\n";
+        return 130;
+      }
+      std::cout << MatchReport::table(match);
+      std::cout << "\nsimulated " << match.state().time / 1000.0 << " s in " << seconds << " s wall (" << match.state().time / 1000.0 / std::max(seconds, 1e-9)
+                << "x real time)\n";
+      if(!jsonFile.empty())
+        File::writeAtomically(jsonFile, MatchReport::json(match));
+      return 0;
+    }
+    catch(const SceneError& error)
+    {
+      std::cerr << error.what() << "\n";
+      return CommandLine::badInput;
+    }
+    catch(const ConfigError& error)
+    {
+      std::cerr << error.what() << "\n";
+      return CommandLine::badInput;
+    }
+    catch(const ModuleGraphError& error)
+    {
+      std::cerr << error.what() << "\n";
+      return CommandLine::badInput;
+    }
+    catch(const std::runtime_error& error)
+    {
+      std::cerr << "mcsda match: " << error.what() << "\n";
+      return 1;
+    }
+  }
+}
+
+MCSDA_COMMAND(match, "match", "run a headless simulated match and print its statistics", usage, run);

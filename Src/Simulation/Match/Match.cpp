@@ -1,0 +1,88 @@
+/**
+ * @file Simulation/Match/Match.cpp
+ */
+
+#include "Match.h"
+#include "Simulation/Scene/SceneLoader.h"
+#include "Simulation/World/SimWorld.h"
+
+namespace
+{
+  SimModel loadModel(const MatchSetup& setup)
+  {
+    const SceneModel scene = SceneLoader::load(setup.scene);
+    return SimModel::build(scene, setup.configDirectory);
+  }
+
+  /** A seed for a sub-generator that differs for every stream of a match. */
+  std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream)
+  {
+    return SimRandom(seed ^ (0x51ed2701u * (stream + 1))).next();
+  }
+}
+
+Match::Match(const MatchSetup& setup) : Match(setup, loadModel(setup)) {}
+
+Match::Match(const MatchSetup& setup, const SimModel& model) : matchSetup(setup), simModel(model), stats(model)
+{
+  init();
+}
+
+void Match::init()
+{
+  if(matchSetup.halfDuration >= 0)
+    simModel.referee.halfDuration = matchSetup.halfDuration;
+  if(matchSetup.oracle >= 0)
+    simModel.perception.oracle = matchSetup.oracle != 0;
+  for(int team = 0; team < 2; ++team)
+    if(simModel.teamSize(team) > MAX_NUM_PLAYERS)
+      throw std::runtime_error("team " + std::to_string(team + 1) + " has " + std::to_string(simModel.teamSize(team)) + " robots; the B-Human 2021 GameController data allows " +
+        std::to_string(MAX_NUM_PLAYERS));
+  stats = MatchStatistics(simModel);
+  world = SimWorld::initialState(simModel, matchSetup.seed, matchSetup.kickOffTeam);
+  communication = std::make_unique<SimulatedTeamCommunication>(simModel, streamSeed(matchSetup.seed, 1000));
+  for(int i = 0; i < world.robotCount; ++i)
+    robots.push_back(std::make_unique<SimulatedRobot>(simModel, i, matchSetup.configDirectory, matchSetup.scenarios[simModel.robots[i].team], streamSeed(matchSetup.seed, static_cast<std::uint64_t>(i))));
+  ballHistory.emplace_back(world.time, world.ball);
+}
+
+const SimBallState& Match::delayedBall() const
+{
+  const unsigned latency = static_cast<unsigned>(std::max(0, simModel.perception.ballLatency));
+  for(auto entry = ballHistory.rbegin(); entry != ballHistory.rend(); ++entry)
+    if(entry->first + latency <= world.time)
+      return entry->second;
+  return ballHistory.front().second;
+}
+
+bool Match::step()
+{
+  stepEvents.clear();
+  if(world.game.over)
+    return false;
+  // Behaviour frame k is due at k / behaviorRate seconds.
+  const unsigned nextFrame = static_cast<unsigned>(static_cast<std::uint64_t>(frameCount) * 1000u / static_cast<unsigned>(simModel.match.behaviorRate));
+  thought = world.time >= nextFrame;
+  if(thought)
+  {
+    communication->deliver(world.time);
+    const SimBallState& ball = delayedBall();
+    for(std::unique_ptr<SimulatedRobot>& robot : robots)
+      robot->think(simModel, world, ball, *communication);
+    ++frameCount;
+  }
+  SimWorld::step(simModel, world, &stepEvents);
+  stats.addEvents(simModel, world, stepEvents);
+  stats.addStep(simModel, world);
+  ballHistory.emplace_back(world.time, world.ball);
+  const unsigned keep = static_cast<unsigned>(std::max(0, simModel.perception.ballLatency)) + 2u * static_cast<unsigned>(simModel.match.stepDuration);
+  while(ballHistory.size() > 2 && ballHistory.front().first + keep < world.time)
+    ballHistory.pop_front();
+  return !world.game.over;
+}
+
+void Match::run()
+{
+  while(step())
+    continue;
+}

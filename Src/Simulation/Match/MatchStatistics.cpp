@@ -1,0 +1,103 @@
+/**
+ * @file Simulation/Match/MatchStatistics.cpp
+ */
+
+#include "MatchStatistics.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+#include <cmath>
+
+MatchStatistics::MatchStatistics(const SimModel& model)
+{
+  for(const SimModel::Robot& robot : model.robots)
+  {
+    PlayerStatistics player;
+    player.team = robot.team;
+    player.number = robot.number;
+    playerStats.push_back(player);
+  }
+}
+
+bool MatchStatistics::isShot(const SimModel& model, int team, const Vector2f& from, const Vector2f& velocity)
+{
+  const float goalX = team == 0 ? model.field.xPosOpponentGroundLine : model.field.xPosOwnGroundLine;
+  const float speed = velocity.norm();
+  if(speed < 1.f || (goalX - from.x()) * velocity.x() <= 0.f)
+    return false;
+  const float t = (goalX - from.x()) / velocity.x(); // s at constant speed
+  const float distance = speed * t;
+  const float rollDistance = speed * speed / (2.f * model.ballDeceleration);
+  const float y = from.y() + velocity.y() * t;
+  return distance <= rollDistance && std::abs(y) < model.field.yPosLeftGoal + 250.f;
+}
+
+void MatchStatistics::addEvents(const SimModel& model, const WorldState& state, const std::vector<SimEvent>& events)
+{
+  for(const SimEvent& event : events)
+  {
+    PlayerStatistics* player = event.robot >= 0 ? &playerStats[event.robot] : nullptr;
+    switch(event.type)
+    {
+      case SimEvent::touch:
+      case SimEvent::kick:
+      {
+        const int team = event.team;
+        ++teamStats[team].touches;
+        ++player->touches;
+        if(lastTouchTeam >= 0 && lastTouchTeam != team)
+        {
+          ++teamStats[team].interceptions;
+          ++player->interceptions;
+        }
+        lastTouchTeam = team;
+        if(event.type == SimEvent::kick)
+        {
+          ++player->kicks;
+          if(isShot(model, team, state.ball.position, state.ball.velocity))
+          {
+            ++teamStats[team].shots;
+            ++player->shots;
+          }
+        }
+        break;
+      }
+      case SimEvent::goal:
+        ++teamStats[event.team].goals;
+        if(player && player->team == event.team)
+          ++player->goals;
+        lastTouchTeam = -1;
+        break;
+      case SimEvent::out:
+        lastTouchTeam = -1;
+        break;
+      case SimEvent::fall:
+        ++player->falls;
+        break;
+      case SimEvent::penalty:
+        ++player->penalties;
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+void MatchStatistics::addStep(const SimModel& model, const WorldState& state)
+{
+  if(state.game.state != STATE_PLAYING)
+    return;
+  const unsigned step = static_cast<unsigned>(model.match.stepDuration);
+  playing += step;
+  if(lastTouchTeam >= 0)
+    teamStats[lastTouchTeam].possession += step;
+  if(playing < nextRewardSample)
+    return;
+  nextRewardSample = playing + static_cast<unsigned>(model.match.rewardSamplePeriod);
+  const float diagonal = model.fieldDiagonal();
+  for(int i = 0; i < state.robotCount; ++i)
+    if(model.robots[i].number == model.match.defenderNumber && state.robots[i].phase != SimRobotState::offField)
+    {
+      const float distance = (state.robots[i].pose.translation - state.ball.position).norm();
+      playerStats[i].rewardSum += (diagonal - distance) / diagonal;
+      ++playerStats[i].rewardSamples;
+    }
+}

@@ -1,0 +1,71 @@
+/**
+ * @file Simulation/Match/MatchStatistics.h
+ *
+ * What a match is judged by, per team and per player: goals, shots (kicks whose straight path
+ * would cross the opponent's goal line between the posts, or within 250 mm of them, before the
+ * ball stops), possession (playing time in which the team touched the ball last), touches
+ * (a contact or kick after another robot's, or after half a second without one), interceptions
+ * (a touch after the last touch was an opponent's), and each defender's average normalised
+ * reward R = (D - |p_robot - p_ball|) / D, D = field diagonal, sampled every
+ * rewardSamplePeriod ms of play.
+ */
+
+#pragma once
+
+#include "Simulation/World/SimEvent.h"
+#include "Simulation/World/SimModel.h"
+#include "Simulation/World/WorldState.h"
+#include <array>
+#include <vector>
+
+struct PlayerStatistics
+{
+  int team = 0;
+  int number = 0;
+  int goals = 0;
+  int shots = 0;
+  int kicks = 0;
+  int touches = 0;
+  int interceptions = 0;
+  int falls = 0;
+  int penalties = 0;
+  double rewardSum = 0.0;
+  int rewardSamples = 0;
+
+  double averageReward() const { return rewardSamples ? rewardSum / rewardSamples : 0.0; }
+};
+
+struct TeamStatistics
+{
+  int goals = 0;
+  int shots = 0;
+  int touches = 0;
+  int interceptions = 0;
+  unsigned possession = 0; /**< ms */
+};
+
+class MatchStatistics
+{
+public:
+  explicit MatchStatistics(const SimModel& model);
+
+  /** Counts the events of a step; state is the world after the step. */
+  void addEvents(const SimModel& model, const WorldState& state, const std::vector<SimEvent>& events);
+
+  /** Accounts a step: possession and reward samples. */
+  void addStep(const SimModel& model, const WorldState& state);
+
+  const std::array<TeamStatistics, 2>& teams() const { return teamStats; }
+  const std::vector<PlayerStatistics>& players() const { return playerStats; }
+  unsigned playingTime() const { return playing; }
+
+  /** Whether a kick from `from` with `velocity` (world) is a shot by team (see above). */
+  static bool isShot(const SimModel& model, int team, const Vector2f& from, const Vector2f& velocity);
+
+private:
+  std::array<TeamStatistics, 2> teamStats;
+  std::vector<PlayerStatistics> playerStats;
+  int lastTouchTeam = -1;
+  unsigned playing = 0;
+  unsigned nextRewardSample = 0;
+};

@@ -1,0 +1,42 @@
+/**
+ * @file Simulation/Robots/SimulatedGameController.h
+ *
+ * What a robot hears from the GameController and its own infrastructure: GameInfo,
+ * OwnTeamInfo, OpponentTeamInfo, RobotInfo, ExtendedGameInfo (with the times since the last
+ * state changes, kept per robot), FrameInfo and MotionInfo, filled from the WorldState.
+ */
+
+#pragma once
+
+#include "Representations/Communication/GameInfo.h"
+#include "Representations/Communication/RobotInfo.h"
+#include "Representations/Communication/TeamInfo.h"
+#include "Representations/Infrastructure/ExtendedGameInfo.h"
+#include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/MotionControl/MotionInfo.h"
+#include "Simulation/World/SimModel.h"
+#include "Simulation/World/WorldState.h"
+
+class SimulatedGameController
+{
+public:
+  explicit SimulatedGameController(int robot) : robot(robot) {}
+
+  void update(const SimModel& model, const WorldState& state, GameInfo& gameInfo, OwnTeamInfo& ownTeamInfo, OpponentTeamInfo& opponentTeamInfo,
+    RobotInfo& robotInfo, ExtendedGameInfo& extendedGameInfo, FrameInfo& frameInfo, MotionInfo& motionInfo);
+
+  /** A team's GameController data (both teams' robots, by player number). */
+  static void fillTeam(const SimModel& model, const WorldState& state, int team, RoboCup::TeamInfo& teamInfo);
+
+  /** The GameController's team number of a team index. */
+  static int teamNumber(const SimModel& model, int team) { return team == 0 ? model.match.firstTeamNumber : model.match.secondTeamNumber; }
+
+private:
+  void updateExtended(const WorldState& state, const GameInfo& gameInfo, const RobotInfo& robotInfo, ExtendedGameInfo& info);
+
+  int robot;
+  bool penalizedLastFrame = false;
+  bool everPenalized = false;
+  unsigned timeWhenLastPenaltyEnded = 0;
+  bool freeKickLastFrame = false;
+};

@@ -1,0 +1,123 @@
+/**
+ * @file Simulation/Robots/SimulatedPerception.cpp
+ */
+
+#include "SimulatedPerception.h"
+#include "Simulation/World/SimPhysics.h"
+#include "Tools/Math/BHMath.h"
+#include <bitset>
+#include <cmath>
+
+bool SimulatedPerception::canSee(const SimModel& model, const WorldState& state, const Vector2f& ball) const
+{
+  const SimRobotState& self = state.robots[robot];
+  if(self.phase == SimRobotState::offField)
+    return false;
+  if(model.perception.oracle)
+    return true;
+  if(self.phase == SimRobotState::fallen)
+    return false;
+  const Vector2f relative = self.pose.inverse() * ball;
+  const float distance = relative.norm();
+  if(distance > model.perception.ballMaxDistance)
+    return false;
+  if(std::abs(Angle::normalize(std::atan2(relative.y(), relative.x()) - self.headPan)) > model.perception.ballHalfFieldOfView && distance > model.robot.radius)
+    return false;
+  // Hidden behind another robot: the sight line passes through its footprint.
+  const Vector2f from = self.pose.translation;
+  const Vector2f line = ball - from;
+  const float length2 = line.squaredNorm();
+  for(int i = 0; i < state.robotCount; ++i)
+  {
+    const SimRobotState& other = state.robots[i];
+    if(i == robot || other.phase == SimRobotState::offField || length2 < 1.f)
+      continue;
+    const float t = (other.pose.translation - from).dot(line) / length2;
+    if(t <= 0.f || t >= 1.f)
+      continue;
+    if((from + line * t - other.pose.translation).squaredNorm() < sqr(model.robot.radius * 0.8f))
+      return false;
+  }
+  return true;
+}
+
+void SimulatedPerception::update(const SimModel& model, const WorldState& state, const SimBallState& delayedBall, RobotPose& robotPose, BallModel& ballModel, ObstacleModel& obstacleModel)
+{
+  const SimRobotState& self = state.robots[robot];
+  const bool oracle = model.perception.oracle;
+  const Pose2f own = SimModel::teamToWorld(model.robots[robot].team).inverse() * self.pose;
+  robotPose.translation = own.translation + (oracle ? Vector2f::Zero() : Vector2f(random.normal(model.perception.poseNoise), random.normal(model.perception.poseNoise)));
+  robotPose.rotation = Angle::normalize(own.rotation + (oracle ? 0.f : random.normal(model.perception.rotationNoise)));
+  robotPose.quality = RobotPose::superb;
+  robotPose.covariance = Matrix3f::Identity() * (oracle ? 1.f : sqr(model.perception.poseNoise));
+  robotPose.timestampLastJump = 0;
+  robotPose.onRead(); // inversePose
+  updateBall(model, state, oracle ? state.ball : delayedBall, ballModel);
+  updateObstacles(model, state, obstacleModel);
+}
+
+void SimulatedPerception::updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, BallModel& ballModel)
+{
+  const SimRobotState& self = state.robots[robot];
+  const SimPerceptionParameters& p = model.perception;
+  const bool seen = canSee(model, state, ball.position);
+  seenHistory = ((seenHistory << 1) | (seen ? 1u : 0u)) & 0x3ffu;
+  if(seen)
+  {
+    const float distance = (ball.position - self.pose.translation).norm();
+    const float sigma = p.oracle ? 0.f : p.ballNoise + p.ballNoisePerDistance * distance;
+    estimatePosition = ball.position + Vector2f(random.normal(sigma), random.normal(sigma));
+    estimateVelocity = ball.velocity + (p.oracle ? Vector2f::Zero() : Vector2f(random.normal(p.ballVelocityNoise), random.normal(p.ballVelocityNoise)));
+    estimateTime = state.time;
+    hasEstimate = true;
+    ballModel.timeWhenLastSeen = state.time;
+    ballModel.lastPerception = self.pose.inverse() * estimatePosition;
+  }
+  else if(hasEstimate)
+  {
+    // Not seen: the estimate rolls on as B-Human's ball model predicts it.
+    SimPhysics::roll(model, estimatePosition, estimateVelocity, static_cast<float>(state.time - estimateTime) / 1000.f);
+    estimateTime = state.time;
+    if(canSee(model, state, estimatePosition) && state.time > ballModel.timeWhenLastSeen + 200)
+      ballModel.timeWhenDisappeared = state.time;
+  }
+  if(!hasEstimate)
+    return;
+  ballModel.estimate.position = self.pose.inverse() * estimatePosition;
+  ballModel.estimate.velocity = estimateVelocity.rotated(-self.pose.rotation);
+  ballModel.estimate.radius = model.ballRadius;
+  ballModel.seenPercentage = static_cast<unsigned char>(std::bitset<10>(seenHistory).count() * 10);
+}
+
+void SimulatedPerception::updateObstacles(const SimModel& model, const WorldState& state, ObstacleModel& obstacleModel)
+{
+  const SimRobotState& self = state.robots[robot];
+  const SimPerceptionParameters& p = model.perception;
+  obstacleModel.obstacles.clear();
+  if(self.phase == SimRobotState::offField)
+    return;
+  const int team = model.robots[robot].team;
+  for(int i = 0; i < state.robotCount; ++i)
+  {
+    const SimRobotState& other = state.robots[i];
+    if(i == robot || other.phase == SimRobotState::offField)
+      continue;
+    Vector2f relative = self.pose.inverse() * other.pose.translation;
+    const float distance = relative.norm();
+    if(!p.oracle && distance > p.obstacleMaxDistance)
+      continue;
+    if(!p.oracle)
+      relative += Vector2f(random.normal(p.obstacleNoise), random.normal(p.obstacleNoise));
+    const bool known = p.oracle || distance < p.obstacleTeamDistance;
+    const bool fallen = other.phase == SimRobotState::fallen;
+    Obstacle::Type type = Obstacle::someRobot;
+    if(known)
+      type = model.robots[i].team == team ? (fallen ? Obstacle::fallenTeammate : Obstacle::teammate) : (fallen ? Obstacle::fallenOpponent : Obstacle::opponent);
+    else if(fallen)
+      type = Obstacle::fallenSomeRobot;
+    const Vector2f side = relative.norm() > 1.f ? Vector2f(relative.normalized().rotated(pi_2) * model.robot.radius) : Vector2f(0.f, model.robot.radius);
+    Obstacle obstacle(Matrix2f::Identity() * sqr(std::max(1.f, p.obstacleNoise)), relative, relative + side, relative - side,
+      other.velocity.rotated(-self.pose.rotation) / 1000.f, state.time, type);
+    obstacleModel.obstacles.push_back(obstacle);
+  }
+}

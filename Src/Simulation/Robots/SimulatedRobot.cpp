@@ -1,0 +1,123 @@
+/**
+ * @file Simulation/Robots/SimulatedRobot.cpp
+ */
+
+#include "SimulatedRobot.h"
+#include "MotionRequestTranslator.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+  Settings::TeamColor settingsColor(const std::string& name, int team)
+  {
+    FOREACH_ENUM(Settings::TeamColor, color)
+    if(name == TypeRegistry::getEnumName(color))
+      return color;
+    return team == 0 ? Settings::red : Settings::blue;
+  }
+}
+
+SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::string& configDirectory, const std::string& scenario, std::uint64_t seed) : index(index), perception(index, seed), gameController(index), frameSeconds(1.f / static_cast<float>(model.match.behaviorRate))
+{
+  const SimModel::Robot& robot = model.robots[index];
+  Settings settings;
+  settings.teamNumber = SimulatedGameController::teamNumber(model, robot.team);
+  settings.teamPort = 10000 + settings.teamNumber;
+  settings.teamColor = settingsColor(robot.teamColor, robot.team);
+  settings.playerNumber = robot.number;
+  settings.scenario = scenario;
+  robotProcess = std::make_unique<RobotProcess>(settings, configDirectory);
+  RobotProcess& p = *robotProcess;
+  theFrameInfo = &p.get<FrameInfo>("FrameInfo");
+  theGameInfo = &p.get<GameInfo>("GameInfo");
+  theOwnTeamInfo = &p.get<OwnTeamInfo>("OwnTeamInfo");
+  theOpponentTeamInfo = &p.get<OpponentTeamInfo>("OpponentTeamInfo");
+  theRobotInfo = &p.get<RobotInfo>("RobotInfo");
+  theExtendedGameInfo = &p.get<ExtendedGameInfo>("ExtendedGameInfo");
+  theMotionInfo = &p.get<MotionInfo>("MotionInfo");
+  theRobotPose = &p.get<RobotPose>("RobotPose");
+  theBallModel = &p.get<BallModel>("BallModel");
+  theObstacleModel = &p.get<ObstacleModel>("ObstacleModel");
+  theTeamData = &p.get<TeamData>("TeamData");
+  theTeamBallModel = &p.get<TeamBallModel>("TeamBallModel");
+  theMotionRequest = &p.get<MotionRequest>("MotionRequest");
+  theHeadMotionRequest = &p.get<HeadMotionRequest>("HeadMotionRequest");
+  theBehaviorStatus = &p.get<BehaviorStatus>("BehaviorStatus");
+  theTeamBehaviorStatus = &p.get<TeamBehaviorStatus>("TeamBehaviorStatus");
+  theActivationGraph = &p.get<ActivationGraph>("ActivationGraph");
+}
+
+void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBallState& delayedBall, SimulatedTeamCommunication& communication)
+{
+  SimRobotState& self = state.robots[index];
+  // The head turns towards where the behaviour wanted it last frame.
+  const float maxPan = model.perception.headPanSpeed * frameSeconds;
+  self.headPan += std::clamp(Angle::normalize(self.headPanTarget - self.headPan), -maxPan, maxPan);
+
+  gameController.update(model, state, *theGameInfo, *theOwnTeamInfo, *theOpponentTeamInfo, *theRobotInfo, *theExtendedGameInfo, *theFrameInfo, *theMotionInfo);
+  perception.update(model, state, delayedBall, *theRobotPose, *theBallModel, *theObstacleModel);
+  communication.receive(index, *theTeamData);
+  updateTeamBall(state.time);
+
+  robotProcess->execute();
+
+  self.command = MotionRequestTranslator::translate(model, *theMotionRequest, self.pose);
+  self.headPanTarget = MotionRequestTranslator::headPan(model, *theHeadMotionRequest);
+  self.speedFactor = std::max(0.f, 1.f + state.random.normal(model.robot.walk.speedNoise));
+  if(communication.isDue(state.time, index))
+    communication.send(state.time, index, message(state.time));
+}
+
+Teammate SimulatedRobot::message(unsigned now) const
+{
+  Teammate teammate;
+  teammate.number = theRobotInfo->number;
+  teammate.isGoalkeeper = theRobotInfo->number == 1;
+  teammate.isPenalized = theRobotInfo->penalty != PENALTY_NONE;
+  teammate.isUpright = theMotionInfo->executedPhase != MotionPhase::getUp;
+  teammate.hasGroundContact = true;
+  teammate.timeWhenLastUpright = now;
+  teammate.timeOfLastGroundContact = now;
+  teammate.timeWhenLastPacketSent = now;
+  teammate.status = teammate.isPenalized ? Teammate::PENALIZED : teammate.isUpright ? Teammate::PLAYING
+                                                                                    : Teammate::FALLEN;
+  teammate.theRobotPose = *theRobotPose;
+  teammate.theBallModel = *theBallModel;
+  teammate.theFrameInfo = *theFrameInfo;
+  teammate.theObstacleModel = *theObstacleModel;
+  teammate.theBehaviorStatus = *theBehaviorStatus;
+  teammate.theTeamBehaviorStatus = *theTeamBehaviorStatus;
+  return teammate;
+}
+
+void SimulatedRobot::updateTeamBall(unsigned now)
+{
+  // The own ball if seen recently, else the most recent teammate's, as field coordinates.
+  TeamBallModel& teamBall = *theTeamBallModel;
+  const BallModel* best = nullptr;
+  const RobotPose* pose = nullptr;
+  bool own = false;
+  if(theBallModel->timeWhenLastSeen > 0 && now - theBallModel->timeWhenLastSeen < 2000)
+  {
+    best = theBallModel;
+    pose = theRobotPose;
+    own = true;
+  }
+  for(const Teammate& teammate : theTeamData->teammates)
+    if(!teammate.isPenalized && teammate.theBallModel.timeWhenLastSeen > 0 && now - teammate.theBallModel.timeWhenLastSeen < 4000 &&
+      (!best || (!own && teammate.theBallModel.timeWhenLastSeen > best->timeWhenLastSeen)))
+    {
+      best = &teammate.theBallModel;
+      pose = &teammate.theRobotPose;
+    }
+  teamBall.isValid = best != nullptr;
+  if(!best)
+    return;
+  teamBall.position = *pose * best->estimate.position;
+  teamBall.velocity = best->estimate.velocity.rotated(pose->rotation);
+  teamBall.timeWhenLastValid = now;
+  teamBall.timeWhenLastSeen = best->timeWhenLastSeen;
+  teamBall.contributors = own ? TeamBallModel::onlyMe : TeamBallModel::oneOther;
+}

@@ -1,0 +1,74 @@
+/**
+ * @file Simulation/Robots/SimulatedRobot.h
+ *
+ * One robot of a simulated match: its own RobotProcess (settings, blackboard and module graph
+ * of its team's scenario), its perception and GameController view. Each behaviour frame it
+ * writes what perception, motion and infrastructure provide on a NAO into its blackboard,
+ * executes the module graph, and hands the requested motion to the world.
+ */
+
+#pragma once
+
+#include "Representations/BehaviorControl/ActivationGraph.h"
+#include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/BehaviorControl/TeamBehaviorStatus.h"
+#include "Representations/Communication/TeamData.h"
+#include "Representations/Modeling/TeamBallModel.h"
+#include "Representations/MotionControl/HeadMotionRequest.h"
+#include "Representations/MotionControl/MotionRequest.h"
+#include "SimulatedGameController.h"
+#include "SimulatedPerception.h"
+#include "SimulatedTeamCommunication.h"
+#include "Tools/Framework/RobotProcess.h"
+#include <memory>
+#include <string>
+
+class SimulatedRobot
+{
+public:
+  /** Builds the robot's process for the scenario (ConfigError / ModuleGraphError on bad configuration). */
+  SimulatedRobot(const SimModel& model, int index, const std::string& configDirectory, const std::string& scenario, std::uint64_t seed);
+
+  /**
+   * One behaviour frame: perceive, decide, and put the motion command into the state.
+   * @param delayedBall The ball as perception sees it (with latency).
+   */
+  void think(const SimModel& model, WorldState& state, const SimBallState& delayedBall, SimulatedTeamCommunication& communication);
+
+  const MotionRequest& motionRequest() const { return *theMotionRequest; }
+  const BehaviorStatus& behaviorStatus() const { return *theBehaviorStatus; }
+  const ActivationGraph& activationGraph() const { return *theActivationGraph; }
+  const BallModel& ballModel() const { return *theBallModel; }
+  const RobotPose& robotPose() const { return *theRobotPose; }
+  RobotProcess& process() { return *robotProcess; }
+
+private:
+  void updateTeamBall(unsigned now);
+  Teammate message(unsigned now) const;
+
+  int index;
+  std::unique_ptr<RobotProcess> robotProcess;
+  SimulatedPerception perception;
+  SimulatedGameController gameController;
+  float frameSeconds;
+
+  // Inputs, written every frame.
+  FrameInfo* theFrameInfo;
+  GameInfo* theGameInfo;
+  OwnTeamInfo* theOwnTeamInfo;
+  OpponentTeamInfo* theOpponentTeamInfo;
+  RobotInfo* theRobotInfo;
+  ExtendedGameInfo* theExtendedGameInfo;
+  MotionInfo* theMotionInfo;
+  RobotPose* theRobotPose;
+  BallModel* theBallModel;
+  ObstacleModel* theObstacleModel;
+  TeamData* theTeamData;
+  TeamBallModel* theTeamBallModel;
+  // Outputs.
+  MotionRequest* theMotionRequest;
+  HeadMotionRequest* theHeadMotionRequest;
+  BehaviorStatus* theBehaviorStatus;
+  TeamBehaviorStatus* theTeamBehaviorStatus;
+  ActivationGraph* theActivationGraph;
+};

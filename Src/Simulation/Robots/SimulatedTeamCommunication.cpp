@@ -1,0 +1,60 @@
+/**
+ * @file Simulation/Robots/SimulatedTeamCommunication.cpp
+ */
+
+#include "SimulatedTeamCommunication.h"
+#include <algorithm>
+
+SimulatedTeamCommunication::SimulatedTeamCommunication(const SimModel& model, std::uint64_t seed) : model(model), random(seed), nextSend(model.robots.size(), 0), store(model.robots.size(), std::vector<Teammate>(model.robots.size())),
+                                                                                                    has(model.robots.size(), std::vector<bool>(model.robots.size(), false)), changed(model.robots.size(), false), received(model.robots.size(), 0)
+{
+  // Robots do not all send in the same frame.
+  for(std::size_t i = 0; i < nextSend.size(); ++i)
+    nextSend[i] = static_cast<unsigned>(i * 37 % std::max(1, model.perception.teamMessageInterval));
+}
+
+void SimulatedTeamCommunication::send(unsigned now, int robot, const Teammate& message)
+{
+  nextSend[robot] = now + static_cast<unsigned>(std::max(1, model.perception.teamMessageInterval));
+  const bool oracle = model.perception.oracle;
+  inTransit.push_back({now + (oracle ? 0u : static_cast<unsigned>(std::max(0, model.perception.teamMessageDelay))), robot, message});
+}
+
+void SimulatedTeamCommunication::deliver(unsigned now)
+{
+  while(!inTransit.empty() && inTransit.front().arrival <= now)
+  {
+    const Message& message = inTransit.front();
+    const int team = model.robots[message.sender].team;
+    for(std::size_t receiver = 0; receiver < model.robots.size(); ++receiver)
+    {
+      if(static_cast<int>(receiver) == message.sender || model.robots[receiver].team != team)
+        continue;
+      if(!model.perception.oracle && random.chance(model.perception.teamMessageDropRate))
+        continue;
+      store[receiver][message.sender] = message.content;
+      store[receiver][message.sender].timeWhenLastPacketReceived = now;
+      has[receiver][message.sender] = true;
+      changed[receiver] = true;
+      ++received[receiver];
+    }
+    inTransit.pop_front();
+  }
+}
+
+bool SimulatedTeamCommunication::receive(int robot, TeamData& teamData)
+{
+  if(!changed[robot])
+    return false;
+  changed[robot] = false;
+  teamData.teammates.clear();
+  teamData.numberOfActiveTeammates = 0;
+  for(std::size_t sender = 0; sender < model.robots.size(); ++sender)
+    if(has[robot][sender])
+    {
+      teamData.teammates.push_back(store[robot][sender]);
+      teamData.numberOfActiveTeammates += store[robot][sender].isPenalized ? 0 : 1;
+    }
+  teamData.receivedMessages = received[robot];
+  return true;
+}

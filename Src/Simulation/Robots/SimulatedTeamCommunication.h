@@ -1,0 +1,54 @@
+/**
+ * @file Simulation/Robots/SimulatedTeamCommunication.h
+ *
+ * The team messages of a match: every robot sends its state (pose, ball, behaviour) every
+ * teamMessageInterval ms; a message reaches each teammate after teamMessageDelay ms unless it
+ * is dropped (teamMessageDropRate, drawn per receiver). A robot's TeamData holds the latest
+ * message of each teammate. Its own random generator keeps the world's sequence untouched.
+ */
+
+#pragma once
+
+#include "Representations/Communication/TeamData.h"
+#include "Simulation/World/SimModel.h"
+#include "Simulation/World/SimRandom.h"
+#include <deque>
+#include <vector>
+
+class SimulatedTeamCommunication
+{
+public:
+  SimulatedTeamCommunication(const SimModel& model, std::uint64_t seed);
+
+  /** Whether a robot's next message is due. */
+  bool isDue(unsigned now, int robot) const { return now >= nextSend[robot]; }
+
+  /** Sends a robot's message (the receivers get it after the delay). */
+  void send(unsigned now, int robot, const Teammate& message);
+
+  /** Delivers the messages that have arrived by now. */
+  void deliver(unsigned now);
+
+  /**
+   * Updates a robot's TeamData if something arrived for it since the last call.
+   * @return Whether it changed.
+   */
+  bool receive(int robot, TeamData& teamData);
+
+private:
+  struct Message
+  {
+    unsigned arrival;
+    int sender;
+    Teammate content;
+  };
+
+  const SimModel& model;
+  SimRandom random;
+  std::vector<unsigned> nextSend;
+  std::deque<Message> inTransit;
+  std::vector<std::vector<Teammate>> store; /**< [receiver][sender] */
+  std::vector<std::vector<bool>> has;
+  std::vector<bool> changed;
+  std::vector<unsigned> received;
+};

@@ -1,0 +1,91 @@
+/**
+ * @file Simulation/World/SimModel.cpp
+ */
+
+#include "SimModel.h"
+#include "Platform/File.h"
+#include "Simulation/Scene/SceneModel.h"
+#include "Tools/Global.h"
+#include "Tools/Settings.h"
+#include "Tools/Streams/InStreams.h"
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+void loadSimParameters(Streamable& parameters, const std::string& configDirectory, const std::string& fileName)
+{
+  const std::string path = configDirectory + "/Simulation/" + fileName;
+  if(!File::exists(path))
+    throw ConfigError(path + ": cannot read the simulation parameters");
+  InMapFile stream(path);
+  stream >> parameters;
+}
+
+int SimModel::teamSize(int team) const
+{
+  return static_cast<int>(std::count_if(robots.begin(), robots.end(), [team](const Robot& robot) { return robot.team == team; }));
+}
+
+int SimModel::robotIndex(int team, int number) const
+{
+  for(std::size_t i = 0; i < robots.size(); ++i)
+    if(robots[i].team == team && robots[i].number == number)
+      return static_cast<int>(i);
+  return -1;
+}
+
+float SimModel::fieldDiagonal() const
+{
+  return std::sqrt(sqr(2.f * field.xPosOpponentGroundLine) + sqr(2.f * field.yPosLeftSideline));
+}
+
+SimModel SimModel::build(const SceneModel& scene, const std::string& configDirectory)
+{
+  SimModel model;
+  {
+    Settings settings;
+    Global::Scope scope(settings, configDirectory);
+    model.field.load();
+    const std::string ballPath = File::findConfigFile("ballSpecification.cfg");
+    if(ballPath.empty())
+      throw ConfigError(configDirectory + ": ballSpecification.cfg not found on the search path");
+    InMapFile stream(ballPath);
+    stream >> model.ballSpecification;
+  }
+  loadSimParameters(model.robot, configDirectory, "robot.cfg");
+  loadSimParameters(model.referee, configDirectory, "referee.cfg");
+  loadSimParameters(model.perception, configDirectory, "perception.cfg");
+  loadSimParameters(model.match, configDirectory, "match.cfg");
+  if(model.match.stepDuration <= 0 || model.match.behaviorRate <= 0 || model.match.rewardSamplePeriod <= 0)
+    throw ConfigError(configDirectory + "/Simulation/match.cfg: stepDuration, behaviorRate and rewardSamplePeriod must be positive");
+
+  model.ballRadius = model.ballSpecification.radius;
+  model.ballDeceleration = -model.ballSpecification.friction * 1000.f;
+  if(model.ballDeceleration <= 0.f)
+    throw ConfigError("ballSpecification.cfg: friction must be negative (a deceleration in m/s^2)");
+  if(!scene.ball())
+    throw std::runtime_error("the scene has no ball (a body in the compound 'balls')");
+  model.ballMass = scene.ball()->mass * 1000.f;
+
+  for(const SceneRobot& sceneRobot : scene.robots())
+  {
+    Robot robot;
+    robot.name = sceneRobot.name;
+    robot.team = sceneRobot.team;
+    robot.number = sceneRobot.playerNumber;
+    const Vector3f x = sceneRobot.startPose.rotation * Vector3f::UnitX();
+    robot.startPose = Pose2f(std::atan2(x.y(), x.x()), sceneRobot.startPose.translation.x() * 1000.f, sceneRobot.startPose.translation.y() * 1000.f);
+    robot.teamColor = sceneRobot.teamColor;
+    model.robots.push_back(robot);
+  }
+  std::stable_sort(model.robots.begin(), model.robots.end(), [](const Robot& a, const Robot& b) { return a.team != b.team ? a.team < b.team : a.number < b.number; });
+  if(model.robots.empty())
+    throw std::runtime_error("the scene has no robots (bodies robot<N> in the compound 'robots')");
+  if(static_cast<int>(model.robots.size()) > 14)
+    throw std::runtime_error("the scene has " + std::to_string(model.robots.size()) + " robots, more than 14");
+
+  const FieldDimensions& f = model.field;
+  model.goalPosts = {Vector2f(f.xPosOwnGoalPost, f.yPosLeftGoal), Vector2f(f.xPosOwnGoalPost, f.yPosRightGoal),
+    Vector2f(f.xPosOpponentGoalPost, f.yPosLeftGoal), Vector2f(f.xPosOpponentGoalPost, f.yPosRightGoal)};
+  return model;
+}
