@@ -6,6 +6,8 @@
  */
 
 #include "Representations/BehaviorControl/ActivationGraph.h"
+#include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/BehaviorControl/TeamBehaviorStatus.h"
 #include "Representations/Communication/GameInfo.h"
 #include "Representations/Communication/RobotInfo.h"
 #include "Representations/Infrastructure/ExtendedGameInfo.h"
@@ -44,13 +46,15 @@ namespace
   }
 }
 
-TEST(RobotProcess, DefaultScenarioPlaysTheCodeReleaseStriker)
+TEST(RobotProcess, DefaultScenarioPlaysTheBaselineStriker)
 {
+  // Player 3 alone (no teammates) is the ball player; at the centre spot it shoots at the goal.
   Settings settings;
   RobotProcess robot(settings, config);
   unsigned time = 100000;
   const std::string cards = play(robot, 40, Vector2f(1000.f, 0.f), time);
-  EXPECT_EQ(cards, "GameControlCard GameplayCard/normalPlay CodeReleaseKickAtGoalCard/goToBallAndKick");
+  EXPECT_EQ(cards, "GameControlCard GameplayCard/normalPlay BaselineStrikerCard/kickAtGoal");
+  EXPECT_EQ(robot.get<TeamBehaviorStatus>("TeamBehaviorStatus").role.role, PlayerRole::ballPlayer);
   const MotionRequest& motion = robot.get<MotionRequest>("MotionRequest");
   EXPECT_EQ(motion.motion, MotionRequest::walkToBallAndKick);
   // BehaviorControl hands the ball estimate to the motion.
@@ -93,7 +97,10 @@ TEST(RobotProcess, RobotsInOneProcessAreIndependent)
     b.get<FrameInfo>("FrameInfo").time = timeB;
     b.execute();
   }
-  EXPECT_EQ(a.get<MotionRequest>("MotionRequest").motion, MotionRequest::walkToBallAndKick);
+  // a is the defender (player 2): the ball 1 m ahead at the centre spot is not in its zone.
+  EXPECT_EQ(a.get<BehaviorStatus>("BehaviorStatus").activity, BehaviorStatus::defender);
+  EXPECT_EQ(a.get<MotionRequest>("MotionRequest").motion, MotionRequest::walkToPose);
+  EXPECT_EQ(b.get<TeamBehaviorStatus>("TeamBehaviorStatus").role.role, PlayerRole::ballPlayer);
   EXPECT_EQ(b.get<MotionRequest>("MotionRequest").motion, MotionRequest::walkAtRelativeSpeed);
 }
 

@@ -35,7 +35,7 @@ expect_failure(missingSemicolon Scenarios/Default/behaviorControl.cfg "rootCard 
                "behaviorControl.cfg:[0-9]+: expected ';' after the value of 'rootCard'")
 expect_failure(unknownModule Scenarios/Default/threads.cfg "provider = FieldBallProvider;" "provider = FieldBallMaker;"
                "threads.cfg: thread Cognition: unknown module 'FieldBallMaker'")
-expect_failure(unknownCard Scenarios/Default/BehaviorControl/gameplayCard.cfg "    CodeReleaseKickAtGoalCard," "    KickAtGoalCard,"
-               "gameplayCard.cfg:[0-9]+: .*unknown card 'KickAtGoalCard'")
+expect_failure(unknownCard Scenarios/Default/BehaviorControl/gameplayCard.cfg "    BaselineStrikerCard," "    StrikerCard,"
+               "gameplayCard.cfg:[0-9]+: .*unknown card 'StrikerCard'")
 expect_failure(unknownRootCard Scenarios/Default/behaviorControl.cfg "rootCard = GameControlCard;" "rootCard = GameCard;"
                "rootCard 'GameCard' is not a card")

@@ -7,21 +7,26 @@
 #include "CommandLine.h"
 #include "Platform/File.h"
 #include "Simulation/Match/Match.h"
+#include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
+#include "Simulation/Match/MatchSeries.h"
 #include "Simulation/Scene/SceneError.h"
 #include "Tools/Module/ModuleManager.h"
 #include "Tools/Streams/SimpleMap.h"
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 
 namespace
 {
   const char* const usage =
     "Usage: mcsda match [--scene FILE] [--seed N] [--duration S] [--home SCENARIO] [--away SCENARIO]\n"
-    "                   [--log FILE] [--json FILE] [--config DIR] [--oracle] [--quiet]\n\n"
+    "                   [--log FILE] [--json FILE] [--config DIR] [--oracle] [--quiet]\n"
+    "                   [--matches N [--threads T]]\n\n"
     "Runs a whole game headless (two halves, referee, both teams' behaviour and simulated\n"
     "perception) and prints the summary table: score, shots, possession, touches and\n"
     "interceptions per team and per player, and each defender's average reward.\n"
@@ -36,6 +41,9 @@ namespace
     "  --config DIR       configuration folder (default ./Config, else the source tree's)\n"
     "  --oracle           ground-truth perception for every robot\n"
     "  --quiet            no progress line on stderr\n"
+    "  --matches N        play N matches with the seeds N, N+1, ... (from --seed) and print one line\n"
+    "                     per match and the totals per team and player (no --log, --json)\n"
+    "  --threads T        matches played at once (default 2); results do not depend on it\n"
     "Exit code 0; 2 for bad input (with file:line messages); 130 when interrupted (Ctrl-C:\n"
     "nothing is written).\n";
 
@@ -82,7 +90,7 @@ namespace
     MatchSetup setup;
     std::string config, logFile, jsonFile;
     bool quiet = false;
-    long long duration = -1;
+    long long duration = -1, matches = 1, threads = 2;
     for(std::size_t i = 0; i < arguments.size(); ++i)
     {
       const std::string& option = arguments[i];
@@ -109,6 +117,10 @@ namespace
         setup.seed = static_cast<std::uint64_t>(number);
       else if(option == "--duration" && parseNumber(value, number) && number > 0 && number <= 24 * 3600)
         duration = number;
+      else if(option == "--matches" && parseNumber(value, number) && number >= 1 && number <= 100000)
+        matches = number;
+      else if(option == "--threads" && parseNumber(value, number) && number >= 1 && number <= 64)
+        threads = number;
       else if(option == "--home" && !value.empty())
         setup.scenarios[0] = value;
       else if(option == "--away" && !value.empty())
@@ -131,26 +143,59 @@ namespace
     if(duration > 0)
       setup.halfDuration = static_cast<int>(duration * 1000 / 2);
     for(const std::string& scenario : setup.scenarios)
-      if(!File::exists(setup.configDirectory + "/Scenarios/" + scenario + "/threads.cfg") && scenario != "Default" &&
-        !File::exists(setup.configDirectory + "/Scenarios/" + scenario))
+      if(!std::filesystem::is_directory(setup.configDirectory + "/Scenarios/" + scenario))
       {
         std::cerr << "mcsda match: no scenario '" << scenario << "' in " << setup.configDirectory << "/Scenarios\n";
         return CommandLine::badInput;
       }
-    (void)logFile;
+    if(matches > 1 && (!logFile.empty() || !jsonFile.empty()))
+    {
+      std::cerr << "mcsda match: --log and --json are for a single match, not with --matches\n";
+      return CommandLine::badInput;
+    }
     try
     {
+      if(matches > 1)
+      {
+        std::vector<std::uint64_t> seeds;
+        for(long long i = 0; i < matches; ++i)
+          seeds.push_back(setup.seed + static_cast<std::uint64_t>(i));
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<MatchResult> results = MatchSeries::play(setup, seeds, static_cast<int>(threads), [&](const MatchResult& result, std::size_t done) {
+          if(!quiet)
+            std::fprintf(stderr, "\rmatch %zu of %lld done (seed %llu: %d : %d)", done, matches, static_cast<unsigned long long>(result.seed), result.score[0], result.score[1]);
+        });
+        if(!quiet)
+          std::fprintf(stderr, "\n");
+        std::cout << MatchSeries::table(setup, results) << "\n"
+                  << matches << " matches in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                  << " s wall on " << threads << " threads\n";
+        return 0;
+      }
       const auto start = std::chrono::steady_clock::now();
       Match match(setup);
+      std::unique_ptr<MatchRecorder> recorder;
+      if(!logFile.empty())
+      {
+        std::string commandLine = "mcsda match";
+        for(const std::string& argument : arguments)
+          commandLine += " " + argument;
+        recorder = std::make_unique<MatchRecorder>(logFile, match, commandLine);
+      }
       interrupted = 0;
       const auto previous = std::signal(SIGINT, onInterrupt);
       unsigned nextProgress = 0;
-      while(match.step() && !interrupted)
+      for(bool goesOn = true; goesOn && !interrupted;)
+      {
+        goesOn = match.step();
+        if(recorder)
+          recorder->record(match);
         if(!quiet && match.state().time >= nextProgress)
         {
           nextProgress = match.state().time + 30000;
           printProgress(match, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         }
+      }
       std::signal(SIGINT, previous);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if(!quiet)
@@ -160,9 +205,12 @@ namespace
       }
       if(interrupted)
       {
+        recorder.reset(); // removes the unfinished log
         std::cerr << "mcsda match: interrupted at " << match.state().time / 1000 << " s of match time; nothing written\n";
         return 130;
       }
+      if(recorder)
+        recorder->close(match);
       std::cout << MatchReport::table(match);
       std::cout << "\nsimulated " << match.state().time / 1000.0 << " s in " << seconds << " s wall (" << match.state().time / 1000.0 / std::max(seconds, 1e-9)
                 << "x real time)\n";

@@ -5,6 +5,7 @@
 #include "Match.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/SimWorld.h"
+#include <chrono>
 
 namespace
 {
@@ -71,14 +72,24 @@ bool Match::step()
       robot->think(simModel, world, ball, *communication);
     ++frameCount;
   }
+  const auto worldStart = profiling ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
   SimWorld::step(simModel, world, &stepEvents);
   stats.addEvents(simModel, world, stepEvents);
   stats.addStep(simModel, world);
+  if(profiling)
+    timing.world += std::chrono::duration<double>(std::chrono::steady_clock::now() - worldStart).count();
   ballHistory.emplace_back(world.time, world.ball);
   const unsigned keep = static_cast<unsigned>(std::max(0, simModel.perception.ballLatency)) + 2u * static_cast<unsigned>(simModel.match.stepDuration);
   while(ballHistory.size() > 2 && ballHistory.front().first + keep < world.time)
     ballHistory.pop_front();
   return !world.game.over;
+}
+
+void Match::enableProfiling()
+{
+  profiling = true;
+  for(std::unique_ptr<SimulatedRobot>& robot : robots)
+    robot->enableProfiling(&timing.robots);
 }
 
 void Match::run()

@@ -67,6 +67,17 @@ public:
   /** The number of behaviour frames so far. */
   unsigned frames() const { return frameCount; }
 
+  /** Where the time goes, seconds: the robots' phases (SimulatedRobot::Timings) and the world steps. */
+  struct Timings
+  {
+    SimulatedRobot::Timings robots;
+    double world = 0.0; /**< Physics, referee, statistics. */
+  };
+
+  /** Measures from now on where the time goes (costs a few clock reads per robot and frame). */
+  void enableProfiling();
+  const Timings& timings() const { return timing; }
+
 private:
   void init();
   const SimBallState& delayedBall() const;
@@ -81,4 +92,6 @@ private:
   std::vector<SimEvent> stepEvents;
   unsigned frameCount = 0;
   bool thought = false;
+  bool profiling = false;
+  Timings timing;
 };

@@ -97,12 +97,14 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
   if(self.phase == SimRobotState::offField)
     return;
   const int team = model.robots[robot].team;
+  const Pose2f inverse = self.pose.inverse();
+  const float c = std::cos(-self.pose.rotation), s = std::sin(-self.pose.rotation);
   for(int i = 0; i < state.robotCount; ++i)
   {
     const SimRobotState& other = state.robots[i];
     if(i == robot || other.phase == SimRobotState::offField)
       continue;
-    Vector2f relative = self.pose.inverse() * other.pose.translation;
+    Vector2f relative = inverse * other.pose.translation;
     const float distance = relative.norm();
     if(!p.oracle && distance > p.obstacleMaxDistance)
       continue;
@@ -115,9 +117,9 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
       type = model.robots[i].team == team ? (fallen ? Obstacle::fallenTeammate : Obstacle::teammate) : (fallen ? Obstacle::fallenOpponent : Obstacle::opponent);
     else if(fallen)
       type = Obstacle::fallenSomeRobot;
-    const Vector2f side = relative.norm() > 1.f ? Vector2f(relative.normalized().rotated(pi_2) * model.robot.radius) : Vector2f(0.f, model.robot.radius);
-    Obstacle obstacle(Matrix2f::Identity() * sqr(std::max(1.f, p.obstacleNoise)), relative, relative + side, relative - side,
-      other.velocity.rotated(-self.pose.rotation) / 1000.f, state.time, type);
-    obstacleModel.obstacles.push_back(obstacle);
+    const float length = relative.norm();
+    const Vector2f side = length > 1.f ? Vector2f(Vector2f(-relative.y(), relative.x()) * (model.robot.radius / length)) : Vector2f(0.f, model.robot.radius);
+    const Vector2f velocity(c * other.velocity.x() - s * other.velocity.y(), s * other.velocity.x() + c * other.velocity.y());
+    obstacleModel.obstacles.emplace_back(Matrix2f::Identity() * sqr(std::max(1.f, p.obstacleNoise)), relative, relative + side, relative - side, velocity / 1000.f, state.time, type);
   }
 }

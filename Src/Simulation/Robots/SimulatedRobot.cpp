@@ -6,6 +6,7 @@
 #include "MotionRequestTranslator.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace
@@ -51,6 +52,8 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
 
 void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBallState& delayedBall, SimulatedTeamCommunication& communication)
 {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = profile ? Clock::now() : Clock::time_point();
   SimRobotState& self = state.robots[index];
   // The head turns towards where the behaviour wanted it last frame.
   const float maxPan = model.perception.headPanSpeed * frameSeconds;
@@ -60,14 +63,22 @@ void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBa
   perception.update(model, state, delayedBall, *theRobotPose, *theBallModel, *theObstacleModel);
   communication.receive(index, *theTeamData);
   updateTeamBall(state.time);
+  const Clock::time_point inputsDone = profile ? Clock::now() : Clock::time_point();
 
   robotProcess->execute();
+  const Clock::time_point behaviorDone = profile ? Clock::now() : Clock::time_point();
 
   self.command = MotionRequestTranslator::translate(model, *theMotionRequest, self.pose);
   self.headPanTarget = MotionRequestTranslator::headPan(model, *theHeadMotionRequest);
   self.speedFactor = std::max(0.f, 1.f + state.random.normal(model.robot.walk.speedNoise));
   if(communication.isDue(state.time, index))
     communication.send(state.time, index, message(state.time));
+  if(profile)
+  {
+    profile->inputs += std::chrono::duration<double>(inputsDone - start).count();
+    profile->behavior += std::chrono::duration<double>(behaviorDone - inputsDone).count();
+    profile->outputs += std::chrono::duration<double>(Clock::now() - behaviorDone).count();
+  }
 }
 
 Teammate SimulatedRobot::message(unsigned now) const

@@ -35,6 +35,15 @@ public:
    */
   void think(const SimModel& model, WorldState& state, const SimBallState& delayedBall, SimulatedTeamCommunication& communication);
 
+  /** Where a robot's time goes (accumulated only if profiling is enabled), seconds. */
+  struct Timings
+  {
+    double inputs = 0.0; /**< Perception, GameController, team ball. */
+    double behavior = 0.0; /**< The module graph. */
+    double outputs = 0.0; /**< Motion command, team message. */
+  };
+  void enableProfiling(Timings* timings) { profile = timings; }
+
   const MotionRequest& motionRequest() const { return *theMotionRequest; }
   const BehaviorStatus& behaviorStatus() const { return *theBehaviorStatus; }
   const ActivationGraph& activationGraph() const { return *theActivationGraph; }
@@ -47,6 +56,7 @@ private:
   Teammate message(unsigned now) const;
 
   int index;
+  Timings* profile = nullptr;
   std::unique_ptr<RobotProcess> robotProcess;
   SimulatedPerception perception;
   SimulatedGameController gameController;

@@ -108,6 +108,7 @@ void SimMotion::step(const SimModel& model, WorldState& state, int index, float 
           state.ball.velocity = Vector2f(std::cos(robot.kickDirection), std::sin(robot.kickDirection)) * robot.kickSpeed;
           state.ball.lastTouch = index;
           state.ball.lastTouchTime = now;
+          state.ball.lastContact[index] = now + 1; // the kick is the touch; no second one for the same contact
           if(events)
             events->push_back({SimEvent::kick, now, index, model.robots[index].team, static_cast<int>(robot.kickType), state.ball.position});
         }

@@ -117,9 +117,10 @@ namespace
           continue;
         if(collideCircle(ball.position, ball.velocity, robot.pose.translation, robotDistance, robot.velocity, model.robot.ballRestitution, robot.pose.rotation))
         {
-          // A touch is a contact after another robot's or after half a second without one.
-          if(events && (ball.lastTouch != i || state.time >= ball.lastTouchTime + 500))
+          // A touch begins a contact episode: the robot was not in contact for 300 ms.
+          if(events && (ball.lastContact[i] == 0 || state.time + 1 > ball.lastContact[i] + SimPhysics::contactGap))
             events->push_back({SimEvent::touch, state.time, i, model.robots[i].team, 0, ball.position});
+          ball.lastContact[i] = state.time + 1;
           ball.lastTouch = i;
           ball.lastTouchTime = state.time;
         }

@@ -21,6 +21,9 @@ namespace SimPhysics
   constexpr float postRestitution = 0.5f;
   constexpr float netRestitution = 0.1f;
 
+  /** A robot's contacts with the ball closer together than this (ms) are one touch. */
+  constexpr unsigned contactGap = 300;
+
   /** Advances robots and ball by dt seconds (does not advance the clock). */
   void step(const SimModel& model, WorldState& state, float dt, std::vector<SimEvent>* events);
 

@@ -2,8 +2,8 @@
  * @file Simulation/World/SimRandom.h
  *
  * The simulator's random numbers: xoshiro256** seeded through splitmix64. A plain value of 32
- * bytes, so that a copied WorldState draws the same numbers as the original. Normal numbers
- * come from the Box-Muller transform without a cached second value (no hidden state).
+ * bytes plus the spare normal number, so that a copied WorldState draws the same numbers as
+ * the original. Normal numbers come from the Box-Muller transform, both of each pair used.
  */
 
 #pragma once
@@ -18,6 +18,7 @@ public:
 
   void reseed(std::uint64_t seed)
   {
+    hasSpare = false;
     for(std::uint64_t& word : state)
     {
       seed += 0x9e3779b97f4a7c15ull;
@@ -53,9 +54,17 @@ public:
   {
     if(sigma <= 0.f)
       return 0.f;
+    if(hasSpare)
+    {
+      hasSpare = false;
+      return sigma * spare;
+    }
     const float u1 = 1.f - uniform(); // (0, 1]
     const float u2 = uniform();
-    return sigma * std::sqrt(-2.f * std::log(u1)) * std::cos(6.2831853f * u2);
+    const float radius = std::sqrt(-2.f * std::log(u1));
+    spare = radius * std::sin(6.2831853f * u2);
+    hasSpare = true;
+    return sigma * radius * std::cos(6.2831853f * u2);
   }
 
   /** True with probability p (p <= 0 draws nothing). */
@@ -66,11 +75,14 @@ public:
 
   bool operator==(const SimRandom& other) const
   {
-    return state[0] == other.state[0] && state[1] == other.state[1] && state[2] == other.state[2] && state[3] == other.state[3];
+    return state[0] == other.state[0] && state[1] == other.state[1] && state[2] == other.state[2] && state[3] == other.state[3] && hasSpare == other.hasSpare &&
+      (!hasSpare || spare == other.spare);
   }
 
 private:
   static std::uint64_t rotate(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
   std::uint64_t state[4];
+  float spare = 0.f; /**< The second number of the last Box-Muller pair. */
+  bool hasSpare = false;
 };

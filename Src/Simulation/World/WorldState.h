@@ -76,6 +76,7 @@ struct SimBallState
   Vector2f velocity = Vector2f::Zero();
   int lastTouch = -1; /**< The robot that touched it last, -1 none. */
   unsigned lastTouchTime = 0;
+  std::array<unsigned, maxSimRobots> lastContact{}; /**< When each robot was last in contact with it, ms + 1 (0: never). */
 };
 
 struct SimGameState

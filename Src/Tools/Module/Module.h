@@ -52,7 +52,8 @@ public:
     };
     Kind kind;
     const char* representation;
-    void (*update)(ModuleBase& module, Blackboard& blackboard); /**< For provided representations. */
+    void (*update)(ModuleBase& module, Streamable& representation); /**< For provided representations: calls update(X&). */
+    Streamable& (*target)(Blackboard& blackboard); /**< For provided representations: the blackboard's X. */
   };
 
   ModuleBase() = default;
@@ -109,9 +110,11 @@ std::string lowerFirstName(const std::string& name);
 #define MCSDA_PP_ENTRY_moduleInfo_MCSDA_E_REQUIRES(X) MCSDA_PP_ENTRY_dependencies_MCSDA_E_REQUIRES(X)
 #define MCSDA_PP_ENTRY_moduleInfo_MCSDA_E_USES(X) MCSDA_PP_ENTRY_dependencies_MCSDA_E_USES(X)
 #define MCSDA_PP_ENTRY_moduleInfo_MCSDA_E_PROVIDES(X) \
-  info.push_back({ModuleBase::Info::provided, #X, [](ModuleBase& m, Blackboard& b) { static_cast<ThisBase&>(m).update(b.alloc<X>(#X)); }});
+  info.push_back({ModuleBase::Info::provided, #X, [](ModuleBase& m, Streamable& r) { static_cast<ThisBase&>(m).update(static_cast<X&>(r)); }, \
+    [](Blackboard& b) -> Streamable& { return b.alloc<X>(#X); }});
 #define MCSDA_PP_ENTRY_moduleInfo_MCSDA_E_PROVIDES_WITHOUT_MODIFY(X) \
-  info.push_back({ModuleBase::Info::providedWithoutModify, #X, [](ModuleBase& m, Blackboard& b) { static_cast<ThisBase&>(m).update(b.alloc<X>(#X)); }});
+  info.push_back({ModuleBase::Info::providedWithoutModify, #X, [](ModuleBase& m, Streamable& r) { static_cast<ThisBase&>(m).update(static_cast<X&>(r)); }, \
+    [](Blackboard& b) -> Streamable& { return b.alloc<X>(#X); }});
 #define MCSDA_PP_ENTRY_moduleInfo_MCSDA_E_DEFINES_PARAMETERS(...)
 #define MCSDA_PP_ENTRY_moduleInfo_MCSDA_E_LOADS_PARAMETERS(...)
 

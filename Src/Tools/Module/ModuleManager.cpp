@@ -136,7 +136,10 @@ void ModuleManager::instantiate(Blackboard& blackboard)
 {
   Blackboard::Scope scope(blackboard);
   for(Node& node : nodes)
+  {
     node.instance.reset(node.descriptor->create());
+    node.targets.clear();
+  }
 }
 
 void ModuleManager::execute(Blackboard& blackboard)
@@ -145,8 +148,16 @@ void ModuleManager::execute(Blackboard& blackboard)
   for(Node& node : nodes)
   {
     node.instance->beforeUpdates();
-    for(const ModuleBase::Info& info : node.provides)
-      info.update(*node.instance, blackboard);
+    if(node.targets.size() != node.provides.size() || node.targetsFor != &blackboard)
+    {
+      node.targetsFor = &blackboard;
+      // The provided representations are looked up (and allocated) once, in the first frame.
+      node.targets.clear();
+      for(const ModuleBase::Info& info : node.provides)
+        node.targets.push_back(&info.target(blackboard));
+    }
+    for(std::size_t i = 0; i < node.provides.size(); ++i)
+      node.provides[i].update(*node.instance, *node.targets[i]);
   }
 }
 

@@ -57,6 +57,8 @@ public:
     std::vector<ModuleBase::Info> provides; /**< The selected representations it provides. */
     std::vector<std::string> requires_; /**< The representations it requires. */
     std::unique_ptr<ModuleBase> instance;
+    std::vector<Streamable*> targets; /**< The blackboard's representations of provides, looked up once. */
+    const Blackboard* targetsFor = nullptr; /**< The blackboard targets point into. */
   };
 
   /**

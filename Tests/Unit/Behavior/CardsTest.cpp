@@ -1,9 +1,9 @@
 /**
  * @file CardsTest.cpp
  *
- * The system and code release cards with the shipped decks (gameControlCard.cfg,
+ * The system, code release and baseline cards with the shipped decks (gameControlCard.cfg,
  * gameplayCard.cfg): which card the root card plays in which game situation, what the cards
- * request, and the states of CodeReleaseKickAtGoalCard.
+ * request, and the states of CodeReleaseKickAtGoalCard (played on its own).
  */
 
 #include "BehaviorTestBase.h"
@@ -31,7 +31,8 @@ TEST_F(CardsTest, AllCardsExistAndTheirSkillsAreImplemented)
 {
   for(const char* name : {"GameControlCard", "GameplayCard", "InitialCard", "SetCard", "FinishedCard", "FallenCard",
         "AfterInterceptBallCard", "LookAroundAfterPenaltyCard", "CodeReleaseKickAtGoalCard",
-        "CodeReleasePositionForKickOffCard"})
+        "CodeReleasePositionForKickOffCard", "BaselineGoalkeeperCard", "BaselineDefenderCard", "BaselineStrikerCard",
+        "BaselineSupporterCard", "BaselinePositionForKickOffCard"})
     EXPECT_NE(cards.getCard(name), nullptr) << name;
   EXPECT_NO_THROW(skills.checkImplemented());
 }
@@ -57,15 +58,16 @@ TEST_F(CardsTest, ReadyDealsTheKickoffDecks)
   playRoot(100);
   EXPECT_EQ(childOf("GameControlCard"), "GameplayCard");
   EXPECT_EQ(stateOf("GameplayCard"), "ownKickoff");
-  EXPECT_EQ(childOf("GameplayCard"), "CodeReleasePositionForKickOffCard");
+  EXPECT_EQ(childOf("GameplayCard"), "BaselinePositionForKickOffCard");
   EXPECT_EQ(theBehaviorStatus.activity, BehaviorStatus::codeReleasePositionForKickOff);
-  EXPECT_EQ(theMotionRequest.motion, MotionRequest::stand);
-  EXPECT_FLOAT_EQ(theHeadMotionRequest.tilt, 0.38f);
+  // The robot at the centre spot walks to its kick-off pose (WalkToKickoffPose looks around).
+  EXPECT_EQ(theMotionRequest.motion, MotionRequest::walkToPose);
+  EXPECT_EQ(theHeadMotionRequest.mode, HeadMotionRequest::panTiltMode);
 
   theGameInfo.kickingTeam = static_cast<uint8_t>(theOpponentTeamInfo.teamNumber);
   playRoot(200);
   EXPECT_EQ(stateOf("GameplayCard"), "opponentKickoff");
-  EXPECT_EQ(childOf("GameplayCard"), "CodeReleasePositionForKickOffCard");
+  EXPECT_EQ(childOf("GameplayCard"), "BaselinePositionForKickOffCard");
 
   theGameInfo.setPlay = SET_PLAY_PENALTY_KICK;
   playRoot(300);
@@ -81,14 +83,19 @@ TEST_F(CardsTest, PlayingDealsNormalPlayOrTheSetPlayDecks)
   playRoot(100);
   EXPECT_EQ(childOf("GameControlCard"), "GameplayCard");
   EXPECT_EQ(stateOf("GameplayCard"), "normalPlay");
-  EXPECT_EQ(childOf("GameplayCard"), "CodeReleaseKickAtGoalCard");
-  EXPECT_EQ(theBehaviorStatus.activity, BehaviorStatus::codeReleaseKickAtGoal);
+  // Player 3 without a role: the catch-all supporter card.
+  EXPECT_EQ(childOf("GameplayCard"), "BaselineSupporterCard");
+  EXPECT_EQ(theBehaviorStatus.activity, BehaviorStatus::supporter);
 
   theGameInfo.setPlay = SET_PLAY_CORNER_KICK;
   theGameInfo.kickingTeam = static_cast<uint8_t>(theOwnTeamInfo.teamNumber);
   playRoot(200);
   EXPECT_EQ(stateOf("GameplayCard"), "ownFreeKick");
-  EXPECT_EQ(childOf("GameplayCard"), "CodeReleaseKickAtGoalCard");
+  EXPECT_EQ(childOf("GameplayCard"), "BaselineSupporterCard");
+  theTeamBehaviorStatus.role.role = PlayerRole::ballPlayer;
+  playRoot(250);
+  EXPECT_EQ(childOf("GameplayCard"), "BaselineStrikerCard");
+  theTeamBehaviorStatus.role.role = PlayerRole::none;
   theGameInfo.kickingTeam = static_cast<uint8_t>(theOpponentTeamInfo.teamNumber);
   playRoot(300);
   EXPECT_EQ(stateOf("GameplayCard"), "opponentFreeKick");
@@ -218,19 +225,20 @@ TEST_F(CardsTest, PenalizedRobotPlaysNoGameControlCard)
 
 TEST_F(CardsTest, KickAtGoalStartsGoesToTheBallAndSearchesItWhenLost)
 {
+  // The card is no longer in the shipped decks; it is played on its own.
   theGameInfo.state = STATE_PLAYING;
   theRobotPose = Pose2f(0.f, 0.f, -1500.f);
   seeBall(Vector2f(500.f, 0.f));
 
-  playRoot(1000);
+  play("CodeReleaseKickAtGoalCard", 1000);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "start");
   EXPECT_EQ(theMotionRequest.motion, MotionRequest::stand);
   EXPECT_FLOAT_EQ(theHeadMotionRequest.tilt, 0.38f);
-  playRoot(1900);
+  play("CodeReleaseKickAtGoalCard", 1900);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "start");
 
   // After the initial wait, the ball is seen: go to it and kick towards the opponent goal.
-  playRoot(2100);
+  play("CodeReleaseKickAtGoalCard", 2100);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "goToBallAndKick");
   EXPECT_EQ(theMotionRequest.motion, MotionRequest::walkToBallAndKick);
   EXPECT_EQ(theMotionRequest.kickType, KickInfo::walkForwardsLeft);
@@ -240,21 +248,21 @@ TEST_F(CardsTest, KickAtGoalStartsGoesToTheBallAndSearchesItWhenLost)
 
   // The ball is lost (not seen for 7 s): turn on the spot looking ahead.
   loseBall(6000);
-  playRoot(2200);
+  play("CodeReleaseKickAtGoalCard", 2200);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "goToBallAndKick");
   loseBall(7100);
-  playRoot(2300);
+  play("CodeReleaseKickAtGoalCard", 2300);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "searchForBall");
   EXPECT_EQ(theMotionRequest.motion, MotionRequest::walkAtRelativeSpeed);
   expectPose(theMotionRequest.walkSpeed, Pose2f(0.8f, 0.f, 0.f));
   EXPECT_FLOAT_EQ(theHeadMotionRequest.tilt, 0.38f);
   loseBall(8000);
-  playRoot(2400);
+  play("CodeReleaseKickAtGoalCard", 2400);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "searchForBall");
 
   // Seen again.
   seeBall(Vector2f(2000.f, 300.f));
-  playRoot(2500);
+  play("CodeReleaseKickAtGoalCard", 2500);
   EXPECT_EQ(stateOf("CodeReleaseKickAtGoalCard"), "goToBallAndKick");
   EXPECT_EQ(theMotionRequest.motion, MotionRequest::walkToBallAndKick);
 }

@@ -7,9 +7,13 @@
  */
 
 #include "Simulation/Match/Match.h"
+#include "Platform/File.h"
+#include "Simulation/Match/MatchLogReader.h"
+#include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "SimTestSupport.h"
 #include <gtest/gtest.h>
+#include <filesystem>
 #include <thread>
 
 namespace
@@ -44,6 +48,24 @@ namespace
     Match match(shortMatch(seed));
     match.run();
     return fingerprint(match);
+  }
+
+  /** Plays a match with a log and returns the log's bytes. */
+  std::string playLogged(std::uint64_t seed, const std::string& name)
+  {
+    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    Match match(shortMatch(seed));
+    MatchRecorder recorder(path, match, "MatchTest");
+    for(bool goesOn = true; goesOn;)
+    {
+      goesOn = match.step();
+      recorder.record(match);
+    }
+    recorder.close(match);
+    std::string bytes;
+    EXPECT_TRUE(File::readText(path, bytes));
+    std::filesystem::remove(path);
+    return bytes;
   }
 }
 
@@ -81,4 +103,41 @@ TEST(MatchTest, RobotsPlayAndStayOnTheCarpet)
   EXPECT_GT(touches, 0);
   EXPECT_EQ(match.statistics().playingTime(), 2u * 45000u);
   EXPECT_GT(match.frames(), 30u * 90u) << "behaviour at 30 Hz";
+}
+
+TEST(MatchTest, SameSeedGivesAByteIdenticalLogAlsoOnTwoThreads)
+{
+  const std::string first = playLogged(21, "mcsdaMatchTestA.log");
+  ASSERT_GT(first.size(), 10000u);
+  std::string a, b;
+  std::thread ta([&a] { a = playLogged(21, "mcsdaMatchTestB.log"); });
+  std::thread tb([&b] { b = playLogged(21, "mcsdaMatchTestC.log"); });
+  ta.join();
+  tb.join();
+  EXPECT_TRUE(a == first) << "thread A differs";
+  EXPECT_TRUE(b == first) << "thread B differs";
+  EXPECT_FALSE(playLogged(22, "mcsdaMatchTestD.log") == first);
+}
+
+TEST(MatchTest, LogHoldsEveryFrameAndTheResult)
+{
+  const std::string path = (std::filesystem::temp_directory_path() / "mcsdaMatchTestE.log").string();
+  Match match(shortMatch(3));
+  {
+    MatchRecorder recorder(path, match, "MatchTest");
+    for(bool goesOn = true; goesOn;)
+    {
+      goesOn = match.step();
+      recorder.record(match);
+    }
+    recorder.close(match);
+  }
+  const MatchLog log = MatchLogReader::read(path);
+  EXPECT_EQ(log.frames.size(), match.frames() + 1u) << "the start and every behaviour frame";
+  EXPECT_EQ(log.header.robots.size(), 10u);
+  EXPECT_EQ(log.end.score[0], match.state().game.score[0]);
+  EXPECT_EQ(log.end.time, match.state().time);
+  EXPECT_FALSE(log.events.empty());
+  EXPECT_FALSE(log.frames.back().robots[3].skill.empty());
+  std::filesystem::remove(path);
 }

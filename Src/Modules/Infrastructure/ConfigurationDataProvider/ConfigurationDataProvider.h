@@ -26,7 +26,20 @@ public:
 private:
   BallSpecification ballSpecification;
   FieldDimensions fieldDimensions;
+  bool ballSpecificationProvided = false; /**< The configuration is copied into the blackboard once (it does not change). */
+  bool fieldDimensionsProvided = false;
 
-  void update(BallSpecification& theBallSpecification) override { theBallSpecification = ballSpecification; }
-  void update(FieldDimensions& theFieldDimensions) override { theFieldDimensions = fieldDimensions; }
+  void update(BallSpecification& theBallSpecification) override
+  {
+    if(!ballSpecificationProvided)
+      theBallSpecification = ballSpecification;
+    ballSpecificationProvided = true;
+  }
+
+  void update(FieldDimensions& theFieldDimensions) override
+  {
+    if(!fieldDimensionsProvided)
+      theFieldDimensions = fieldDimensions;
+    fieldDimensionsProvided = true;
+  }
 };

@@ -9,6 +9,7 @@
 
 #include "Tools/BehaviorControl/Framework/Card/CardBase.h"
 #include "Tools/Module/Module.h"
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,7 +33,7 @@ struct CardActivation
 class CardRegistryBase
 {
 public:
-  CardRegistryBase() = default;
+  CardRegistryBase() : id(nextId()) {}
   virtual ~CardRegistryBase() = default;
   CardRegistryBase(const CardRegistryBase&) = delete;
   CardRegistryBase& operator=(const CardRegistryBase&) = delete;
@@ -45,9 +46,17 @@ public:
   /** Ends a frame: calls every card's postProcess(). */
   void postProcess();
 
+  const unsigned long long id; /**< Unique among all registries ever created (decks cache their cards per registry). */
   unsigned currentFrameTime = 0; /**< The time of the current frame (ms). */
   unsigned frame = 0; /**< Frames started so far. */
   std::vector<CardActivation> activations; /**< The cards played in this frame, in calling order. */
+
+private:
+  static unsigned long long nextId()
+  {
+    static std::atomic<unsigned long long> counter{0};
+    return ++counter;
+  }
 
 protected:
   /** Creates the cards (to be called by the derived registry once it is current). */

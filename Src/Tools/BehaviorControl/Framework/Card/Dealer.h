@@ -19,10 +19,18 @@ template<typename Registry> struct DeckOfCards : public Streamable
   bool sticky = false; /**< Keep the current card until its postconditions hold. */
   std::vector<std::string> cards; /**< Card names, highest priority first. */
 
-  /** The i-th card of the current robot's registry. */
+  /** The i-th card of the current robot's registry (looked up once; the cached card is checked by name). */
   CardBase* operator[](std::size_t i) const
   {
-    CardBase* card = Registry::theInstance ? Registry::theInstance->getCard(cards[i]) : nullptr;
+    const unsigned long long registry = Registry::theInstance ? Registry::theInstance->id : 0;
+    if(resolvedFor != registry || resolved.size() != cards.size())
+    {
+      resolved.assign(cards.size(), nullptr);
+      resolvedFor = registry;
+    }
+    CardBase*& card = resolved[i];
+    if(!card || cards[i] != card->cardName)
+      card = Registry::theInstance ? Registry::theInstance->getCard(cards[i]) : nullptr;
     if(!card)
       throw std::logic_error("card '" + cards[i] + "' does not exist");
     return card;
@@ -40,11 +48,16 @@ template<typename Registry> struct DeckOfCards : public Streamable
   {
     Streaming::streamIt(in, out, "sticky", sticky);
     Streaming::streamIt(in, out, "cards", cards);
+    resolved.clear();
     if(in)
       for(const std::string& name : cards)
         if(!Registry::isKnown(name))
           in->reportError("unknown card '" + name + "' (known cards: " + Registry::listOfNames() + ")");
   }
+
+private:
+  mutable std::vector<CardBase*> resolved; /**< The cards of the names, once looked up. */
+  mutable unsigned long long resolvedFor = 0; /**< The id of the registry they were looked up in. */
 };
 
 /**

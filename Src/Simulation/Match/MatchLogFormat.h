@@ -1,0 +1,55 @@
+/**
+ * @file Simulation/Match/MatchLogFormat.h
+ *
+ * The constants of the match log file format, version 1 (Docs/MatchLog.md): the file header,
+ * the record types and the limits that writer and reader share.
+ */
+
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace MatchLogFormat
+{
+  /** The first 8 bytes of every match log. */
+  constexpr char magic[8] = {'M', 'C', 'S', 'D', 'A', 'L', 'O', 'G'};
+  constexpr std::size_t magicSize = sizeof(magic);
+
+  /** Raised only when the meaning of existing records changes; new record types keep it. */
+  constexpr std::uint32_t version = 1;
+
+  /** The magic and the u32 version. */
+  constexpr std::size_t fileHeaderSize = magicSize + 4;
+
+  /** The record types of version 1. Every other value is a later addition a reader skips. */
+  enum RecordType : std::uint8_t
+  {
+    headerRecord = 1, /**< MatchLogHeader; exactly one, the first record */
+    frameRecord = 2, /**< MatchLogFrame */
+    eventRecord = 3, /**< MatchLogEvent */
+    endRecord = 4, /**< MatchLogEnd; exactly one, the last record */
+  };
+
+  /** u8 type and u32 payload length before the payload. */
+  constexpr std::size_t recordHeadSize = 5;
+
+  /** Head and u32 CRC-32: the bytes of a record besides its payload. */
+  constexpr std::size_t recordOverhead = recordHeadSize + 4;
+
+  /** The largest payload of any record a writer writes and a reader accepts. */
+  constexpr std::uint32_t maxPayloadLength = 64u << 20;
+
+  /** The longest string (bytes). */
+  constexpr std::uint32_t maxStringLength = 65535;
+
+  /** The most robots a match has (7 per team). */
+  constexpr std::size_t maxRobots = 14;
+
+  /** The fixed payload sizes. */
+  constexpr std::size_t eventPayloadSize = 19;
+  constexpr std::size_t endPayloadSize = 14;
+
+  /** The writer hands its buffer to the system whenever it holds this many bytes. */
+  constexpr std::size_t flushSize = 64 * 1024;
+}
