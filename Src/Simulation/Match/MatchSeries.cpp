@@ -93,7 +93,7 @@ std::string MatchSeries::table(const MatchSetup& setup, const std::vector<MatchR
   if(results.empty())
     return out.str();
   std::array<int, 2> goals = {0, 0}, wins = {0, 0};
-  int draws = 0;
+  int draws = 0, penalties = 0, falls = 0;
   float farthest = 0.f;
   for(const MatchResult& r : results)
   {
@@ -103,9 +103,14 @@ std::string MatchSeries::table(const MatchSetup& setup, const std::vector<MatchR
     wins[1] += r.score[1] > r.score[0];
     draws += r.score[0] == r.score[1];
     farthest = std::max(farthest, r.farthestFromCentre);
+    for(const PlayerStatistics& player : r.players)
+    {
+      penalties += player.penalties;
+      falls += player.falls;
+    }
   }
-  std::snprintf(line, sizeof(line), "\n%zu matches, %s vs %s: goals %d : %d, wins %d : %d, %d draws; robots stayed on the carpet: %s (farthest %.2f of the half size)\n",
-    results.size(), setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), goals[0], goals[1], wins[0], wins[1], draws, farthest <= 1.f ? "yes" : "NO", farthest);
+  std::snprintf(line, sizeof(line), "\n%zu matches, %s vs %s: goals %d : %d, wins %d : %d, %d draws\nrobots stayed on the carpet: %s (farthest %.2f of its half size); %d penalties, %d falls\n",
+    results.size(), setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), goals[0], goals[1], wins[0], wins[1], draws, farthest <= 1.f ? "yes" : "NO", farthest, penalties, falls);
   out << line;
   out << "\nplayer      matches with a touch   touches   kicks   goals   interceptions   reward\n";
   const std::size_t players = results.front().players.size();

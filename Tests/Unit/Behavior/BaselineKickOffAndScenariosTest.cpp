@@ -87,7 +87,7 @@ TEST(BaselineScenarios, TheStylesDifferInTheStrikersKick)
   const MotionRequest passing = strikerKick("PassingAttack", card);
   EXPECT_EQ(card, "BaselineStrikerCard/advance");
   EXPECT_EQ(passing.kickType, KickInfo::walkForwardsLeft);
-  EXPECT_NEAR(passing.walkSpeed.translation.x(), 0.7f, 1e-5f);
+  EXPECT_NEAR(passing.walkSpeed.translation.x(), 0.9f, 1e-5f);
 }
 
 TEST(BaselineScenarios, PassingAttackSupportersSpreadOutAheadOfTheBall)

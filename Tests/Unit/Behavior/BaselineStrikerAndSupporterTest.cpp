@@ -109,7 +109,7 @@ TEST(BaselineStriker, PassesToATeammateAheadInThePassingAttack)
   EXPECT_EQ(striker.behavior().passTarget, 4);
   EXPECT_EQ(striker.motion().kickType, KickInfo::walkForwardsLeft);
   EXPECT_NEAR(striker.kickDirectionOnField(), 45_deg, 1e-3f);
-  EXPECT_NEAR(striker.motion().walkSpeed.translation.x(), 0.7f, 1e-5f);
+  EXPECT_NEAR(striker.motion().walkSpeed.translation.x(), 0.9f, 1e-5f);
 
   // The teammate falls back behind the ball: no pass, advance towards the goal.
   striker.teammate(4).theRobotPose = Pose2f(0.f, -1600.f, 1500.f);

@@ -11,6 +11,7 @@
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
+#include "Simulation/World/SimReferee.h"
 #include "SimTestSupport.h"
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -140,4 +141,25 @@ TEST(MatchTest, LogHoldsEveryFrameAndTheResult)
   EXPECT_FALSE(log.events.empty());
   EXPECT_FALSE(log.frames.back().robots[3].skill.empty());
   std::filesystem::remove(path);
+}
+
+TEST(MatchTest, RobotsWalkToLegalKickOffPositionsInReady)
+{
+  for(const std::uint64_t seed : {1u, 2u})
+  {
+    Match match(shortMatch(seed));
+    int placements = 0;
+    while(match.state().game.state != STATE_SET && match.step())
+      for(const SimEvent& event : match.events())
+        placements += event.type == SimEvent::placement;
+    ASSERT_EQ(match.state().game.state, STATE_SET);
+    EXPECT_EQ(placements, 0) << "nobody had to be placed by the referee";
+    for(int i = 0; i < match.state().robotCount; ++i)
+    {
+      const int team = match.model().robots[i].team;
+      EXPECT_TRUE(SimReferee::isLegalKickOffPosition(match.model(), team, team == match.state().game.kickingTeam, match.state().robots[i].pose.translation))
+        << match.model().robots[i].name << " at " << match.state().robots[i].pose.translation.transpose();
+      EXPECT_LT(std::abs(match.state().robots[i].pose.translation.y()), match.model().field.yPosLeftSideline - 200.f) << "walked in from the sideline";
+    }
+  }
 }
