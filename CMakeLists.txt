@@ -35,6 +35,7 @@ target_compile_options(mcsda_api INTERFACE -include Tools/Precompiled/BHumanPch.
 
 # Ring 1: the plugin files are listed in Make/pluginFiles.txt (also used by Make/install-plugin).
 file(STRINGS ${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt MCSDA_PLUGIN_FILES REGEX "^Src/")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt)
 set(MCSDA_PLUGIN_SOURCES)
 foreach(f IN LISTS MCSDA_PLUGIN_FILES)
   if(f MATCHES "\\.cpp$")

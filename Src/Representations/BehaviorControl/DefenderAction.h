@@ -7,6 +7,8 @@
 
 #pragma once
 
+#include "Representations/BehaviorControl/DefenderFeatures.h"
+#include "Tools/Math/Eigen.h"
 #include "Tools/Streams/AutoStreamable.h"
 
 STREAMABLE(DefenderAction,
@@ -39,6 +41,7 @@ STREAMABLE(DefenderAction,
     }
   },
 
-  (Action)(stand) action, /**< The action of the current decision period. */
-  (unsigned)(0) timeWhenDecided, /**< When the action was chosen (ms). */
+  (Action)(stand) chosenAction, /**< The action of the current decision period (not "action": a macro in option-style cards). */
+  (unsigned)(0) timeWhenDecided, /**< When the action was chosen (ms); 0: not yet. */
+  (DefenderFeatures) features, /**< The state it was chosen for. */
 });

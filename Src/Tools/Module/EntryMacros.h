@@ -81,9 +81,9 @@
 #define MCSDA_PP_ENTRY_ref_MCSDA_E_LOADS_PARAMETERS(...)
 
 // Pass "dependencies": the representations read (for the ordering of the module graph).
-#define MCSDA_PP_ENTRY_dependencies_MCSDA_E_REQUIRES(X) info.push_back({ModuleBase::Info::required, #X, nullptr});
-#define MCSDA_PP_ENTRY_dependencies_MCSDA_E_USES(X) info.push_back({ModuleBase::Info::used, #X, nullptr});
-#define MCSDA_PP_ENTRY_dependencies_MCSDA_E_MODIFIES(X) info.push_back({ModuleBase::Info::modified, #X, nullptr});
+#define MCSDA_PP_ENTRY_dependencies_MCSDA_E_REQUIRES(X) info.push_back({ModuleBase::Info::required, #X, nullptr, nullptr});
+#define MCSDA_PP_ENTRY_dependencies_MCSDA_E_USES(X) info.push_back({ModuleBase::Info::used, #X, nullptr, nullptr});
+#define MCSDA_PP_ENTRY_dependencies_MCSDA_E_MODIFIES(X) info.push_back({ModuleBase::Info::modified, #X, nullptr, nullptr});
 #define MCSDA_PP_ENTRY_dependencies_MCSDA_E_DEFINES_PARAMETERS(...)
 #define MCSDA_PP_ENTRY_dependencies_MCSDA_E_LOADS_PARAMETERS(...)
 #define MCSDA_PP_ENTRY_dependencies_MCSDA_E_CALLS(X)

@@ -51,7 +51,7 @@ ModuleManager::ModuleManager(const ThreadsConfiguration& configuration, const st
   std::vector<Node> unordered;
   for(const std::string& name : moduleOrder)
   {
-    Node node{ModuleDescriptor::find(name), {}, {}, nullptr};
+    Node node{ModuleDescriptor::find(name), {}, {}, nullptr, {}, nullptr};
     for(const ModuleBase::Info& info : node.descriptor->getInfo())
     {
       const bool provided = info.kind == ModuleBase::Info::provided || info.kind == ModuleBase::Info::providedWithoutModify;

@@ -292,9 +292,18 @@ void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
 
 InMapFile::InMapFile(const std::string& fileName)
 {
+  // As in B-Human, a relative name (not starting with "./") is looked for on the configuration
+  // search path first; otherwise, and if it is not found there, the name is used as given.
+  std::string path = fileName;
+  if(!fileName.empty() && fileName[0] != '/' && fileName.rfind("./", 0) != 0)
+  {
+    const std::string found = File::findConfigFile(fileName);
+    if(!found.empty())
+      path = found;
+  }
   std::string text;
-  fileExists = File::readText(fileName, text);
-  setMap(std::make_unique<SimpleMap>(fileExists ? text : std::string(), fileName));
+  fileExists = File::readText(path, text);
+  setMap(std::make_unique<SimpleMap>(fileExists ? text : std::string(), path));
 }
 
 InMapString::InMapString(const std::string& text, const std::string& name) : InMap(std::make_unique<SimpleMap>(text, name))

@@ -75,7 +75,11 @@ private:
   int depth = 0;
 };
 
-/** Reads a .cfg file. A file that cannot be opened makes exists() false; a syntax error throws. */
+/**
+ * Reads a .cfg file. A relative name is looked for on the current robot's configuration search
+ * path first (as B-Human's File does), then as given. A file that cannot be opened makes
+ * exists() false; a syntax error throws.
+ */
 class InMapFile : public InMap
 {
 public:

@@ -289,7 +289,7 @@ class TestFwMgExtra : public TestFwMgExtraBase
 };
 static void testFwMgExtraInfo(std::vector<ModuleBase::Info>& info)
 {
-  info.push_back({ModuleBase::Info::required, "TestFwMgB", nullptr});
+  info.push_back({ModuleBase::Info::required, "TestFwMgB", nullptr, nullptr});
 }
 MAKE_MODULE(TestFwMgExtra, behaviorControl, testFwMgExtraInfo);
 

@@ -1,0 +1,133 @@
+/**
+ * @file MCSDADefenderCard.cpp
+ *
+ * This file implements the MCSDA defender (Riccio, Capobianco, Nardi, RoboCup 2016): the robot
+ * with the player number defenderNumber, while the game is playing, executes the action that
+ * its learned policy chose for the current decision period (DefenderAction): it walks along the
+ * field axes at walkSpeed (moveUp towards the opponent goal, moveDown, moveLeft, moveRight) or
+ * stands, always turning to face and look at the ball, and never walking out of the field. When
+ * it sees the ball within clearDistance (in the own half, if clearOnlyInOwnHalf), it goes to the
+ * ball and kicks it towards the opponent goal; it returns to the policy when the ball is farther
+ * by clearHysteresis or after the kick. It replaces the defender card in the normalPlay deck.
+ * B-Human 2021 assigns no roles, so the defender is chosen by player number (as
+ * RobotInfo::isGoalkeeper() does for the keeper); the activity it reports is a parameter, so that
+ * the same file fits trees with and without a defender activity.
+ *
+ * @author mcsda
+ */
+
+#include "Representations/BehaviorControl/DefenderAction.h"
+#include "Representations/BehaviorControl/FieldBall.h"
+#include "Representations/BehaviorControl/Skills.h"
+#include "Representations/Communication/GameInfo.h"
+#include "Representations/Communication/RobotInfo.h"
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Tools/BehaviorControl/Framework/Card/Card.h"
+#include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+#include "Tools/Math/BHMath.h"
+
+CARD(MCSDADefenderCard,
+{,
+  CALLS(Activity),
+  CALLS(GoToBallAndKick),
+  CALLS(LookAtBall),
+  CALLS(LookForward),
+  CALLS(Stand),
+  CALLS(WalkAtRelativeSpeed),
+  REQUIRES(DefenderAction),
+  REQUIRES(FieldBall),
+  REQUIRES(FieldDimensions),
+  REQUIRES(GameInfo),
+  REQUIRES(RobotInfo),
+  REQUIRES(RobotPose),
+  LOADS_PARAMETERS(
+  {,
+    (int) defenderNumber, /**< The player number of the defender. */
+    (BehaviorStatus::Activity) activity, /**< What the card reports as the robot's activity. */
+    (float) walkSpeed, /**< The speed of the move actions (fraction of the maximum). */
+    (float) turnGain, /**< Turn speed ratio per radian off the ball direction. */
+    (float) fieldMargin, /**< Moves that would leave the field lines by more than this are not made (mm). */
+    (float) clearDistance, /**< A ball seen closer than this is cleared (mm). */
+    (float) clearHysteresis, /**< Clearing stops when the ball is this much farther (mm). */
+    (bool) clearOnlyInOwnHalf, /**< Whether only balls in the own half are cleared. */
+    (KickInfo::KickType) clearKickType, /**< The kick that clears the ball. */
+    (int) ballSeenTimeout, /**< The ball counts as seen if seen this recently (ms). */
+  }),
+});
+
+class MCSDADefenderCard : public MCSDADefenderCardBase
+{
+  bool preconditions() const override
+  {
+    return theRobotInfo.number == defenderNumber && theGameInfo.state == STATE_PLAYING;
+  }
+
+  bool postconditions() const override
+  {
+    return !preconditions();
+  }
+
+  option
+  {
+    theActivitySkill(activity);
+
+    initial_state(followPolicy)
+    {
+      transition
+      {
+        if(shouldClear(clearDistance))
+          goto clearBall;
+      }
+
+      action
+      {
+        executeAction(theDefenderAction.chosenAction);
+        if(theFieldBall.ballWasSeen(ballSeenTimeout))
+          theLookAtBallSkill();
+        else
+          theLookForwardSkill();
+      }
+    }
+
+    state(clearBall)
+    {
+      transition
+      {
+        if(theGoToBallAndKickSkill.isDone() || !shouldClear(clearDistance + clearHysteresis))
+          goto followPolicy;
+      }
+
+      action
+      {
+        const Vector2f target(theFieldDimensions.xPosOpponentGroundLine, 0.f);
+        theGoToBallAndKickSkill(Angle::normalize((target - theFieldBall.positionOnField).angle() - theRobotPose.rotation), clearKickType);
+      }
+    }
+  }
+
+  /** Walks along the field axis of an action (or stands), turning towards the ball. */
+  void executeAction(DefenderAction::Action move)
+  {
+    Vector2f direction = DefenderAction::direction(move);
+    const Vector2f next = theRobotPose.translation + direction * 300.f;
+    if(std::abs(next.x()) > theFieldDimensions.xPosOpponentGroundLine + fieldMargin || std::abs(next.y()) > theFieldDimensions.yPosLeftSideline + fieldMargin)
+      direction = Vector2f::Zero();
+    const Angle toBall = theFieldBall.positionRelative.squaredNorm() > 1.f ? theFieldBall.positionRelative.angle() : 0.f;
+    const float turn = clip(turnGain * toBall, -1.f, 1.f);
+    if(direction.isZero() && std::abs(toBall) < 10_deg)
+      theStandSkill();
+    else
+      theWalkAtRelativeSpeedSkill(Pose2f(turn, direction.rotated(-theRobotPose.rotation) * walkSpeed));
+  }
+
+  /** Whether the ball is seen closer than distance (and in the own half, if required). */
+  bool shouldClear(float distance) const
+  {
+    return theFieldBall.ballWasSeen(ballSeenTimeout) && theFieldBall.positionRelative.norm() < distance &&
+      (!clearOnlyInOwnHalf || theFieldBall.positionOnField.x() < theFieldDimensions.xPosHalfWayLine);
+  }
+};
+
+MAKE_CARD(MCSDADefenderCard);

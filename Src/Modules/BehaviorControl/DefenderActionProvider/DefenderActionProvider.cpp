@@ -1,0 +1,31 @@
+/**
+ * @file Modules/BehaviorControl/DefenderActionProvider/DefenderActionProvider.cpp
+ *
+ * @author mcsda
+ */
+
+#include "DefenderActionProvider.h"
+#include <algorithm>
+
+MAKE_MODULE(DefenderActionProvider, behaviorControl);
+
+DefenderFeatures DefenderActionProvider::features(const RobotPose& robotPose, const FieldBall& fieldBall, const BallModel& ballModel, bool useOwnBall)
+{
+  DefenderFeatures features;
+  features.robot = robotPose.translation;
+  features.ball = useOwnBall ? fieldBall.positionOnField : fieldBall.teamPositionOnField;
+  features.ballVelocity = useOwnBall ? Vector2f(ballModel.estimate.velocity.rotated(robotPose.rotation)) : Vector2f::Zero();
+  return features;
+}
+
+void DefenderActionProvider::update(DefenderAction& theDefenderAction)
+{
+  const bool due = theDefenderAction.timeWhenDecided == 0 || theFrameInfo.time < theDefenderAction.timeWhenDecided ||
+    static_cast<int>(theFrameInfo.time - theDefenderAction.timeWhenDecided) >= decisionPeriod;
+  if(!due)
+    return;
+  const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
+  theDefenderAction.features = features(theRobotPose, theFieldBall, theBallModel, ownBall);
+  theDefenderAction.chosenAction = theDefenderPolicy.decide(theDefenderAction.features);
+  theDefenderAction.timeWhenDecided = std::max(1u, theFrameInfo.time);
+}

@@ -1,0 +1,44 @@
+/**
+ * @file Modules/BehaviorControl/DefenderActionProvider/DefenderActionProvider.h
+ *
+ * Chooses the MCSDA defender's action: at the start of every decision period it builds the
+ * DefenderFeatures (own position from RobotPose, the ball's position and velocity in the field
+ * frame from FieldBall and BallModel; the team ball when the own ball was not seen recently)
+ * and asks the DefenderPolicy. Between decisions the action stays.
+ *
+ * @author mcsda
+ */
+
+#pragma once
+
+#include "Representations/BehaviorControl/DefenderAction.h"
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "Representations/BehaviorControl/FieldBall.h"
+#include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Modeling/BallModel.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Tools/Module/Module.h"
+
+MODULE(DefenderActionProvider,
+{,
+  REQUIRES(BallModel),
+  REQUIRES(DefenderPolicy),
+  REQUIRES(FieldBall),
+  REQUIRES(FrameInfo),
+  REQUIRES(RobotPose),
+  PROVIDES(DefenderAction),
+  LOADS_PARAMETERS(
+  {,
+    (int) decisionPeriod, /**< How long an action lasts (ms); the paper's step. */
+    (int) ballSeenTimeout, /**< The own ball is used if seen this recently, else the team ball (ms). */
+  }),
+});
+
+class DefenderActionProvider : public DefenderActionProviderBase
+{
+  void update(DefenderAction& theDefenderAction) override;
+
+public:
+  /** The features of the current situation. */
+  static DefenderFeatures features(const RobotPose& robotPose, const FieldBall& fieldBall, const BallModel& ballModel, bool useOwnBall);
+};

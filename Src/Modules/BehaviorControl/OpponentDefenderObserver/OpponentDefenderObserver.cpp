@@ -1,0 +1,143 @@
+/**
+ * @file Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.cpp
+ *
+ * @author mcsda
+ */
+
+#include "OpponentDefenderObserver.h"
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+MAKE_MODULE(OpponentDefenderObserver, behaviorControl);
+
+DefenderAction::Action OpponentDefenderObserver::classify(const Vector2f& velocity, float standSpeed)
+{
+  if(velocity.norm() < standSpeed)
+    return DefenderAction::stand;
+  if(std::abs(velocity.x()) >= std::abs(velocity.y()))
+    return velocity.x() > 0.f ? DefenderAction::moveUp : DefenderAction::moveDown;
+  return velocity.y() > 0.f ? DefenderAction::moveLeft : DefenderAction::moveRight;
+}
+
+Vector2f OpponentDefenderObserver::fitVelocity(const std::vector<unsigned>& times, const std::vector<Vector2f>& positions)
+{
+  const std::size_t n = times.size();
+  if(n < 2)
+    return Vector2f::Zero();
+  double meanT = 0.0;
+  Vector2f meanP = Vector2f::Zero();
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    meanT += static_cast<double>(times[i] - times[0]);
+    meanP += positions[i];
+  }
+  meanT /= static_cast<double>(n);
+  meanP /= static_cast<float>(n);
+  double varT = 0.0;
+  Vector2f cov = Vector2f::Zero();
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double dt = static_cast<double>(times[i] - times[0]) - meanT;
+    varT += dt * dt;
+    cov += (positions[i] - meanP) * static_cast<float>(dt);
+  }
+  return varT > 0.0 ? Vector2f(cov / static_cast<float>(varT) * 1000.f) : Vector2f::Zero();
+}
+
+bool OpponentDefenderObserver::findDefender(Vector2f& position)
+{
+  std::vector<Vector2f> opponents;
+  for(const Obstacle& obstacle : theObstacleModel.obstacles)
+    if(obstacle.type == Obstacle::opponent || obstacle.type == Obstacle::fallenOpponent)
+      opponents.push_back(theRobotPose * obstacle.center);
+  if(opponents.empty())
+    return false;
+  if(tracking)
+  {
+    float best = std::numeric_limits<float>::max();
+    for(const Vector2f& opponent : opponents)
+      best = std::min(best, (opponent - lastPosition).norm());
+    for(const Vector2f& opponent : opponents)
+      if((opponent - lastPosition).norm() == best && best < trackingDistance)
+      {
+        position = opponent;
+        return true;
+      }
+    return false;
+  }
+  // Identify: the opponent nearest to its goal is the goalkeeper if it is close to it; the defender is the nearest of the others.
+  const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
+  std::sort(opponents.begin(), opponents.end(), [&goal](const Vector2f& a, const Vector2f& b) { return (a - goal).squaredNorm() < (b - goal).squaredNorm(); });
+  const std::size_t defender = (opponents.front() - goal).norm() < keeperDistance ? 1 : 0;
+  if(defender >= opponents.size())
+    return false;
+  position = opponents[defender];
+  return true;
+}
+
+void OpponentDefenderObserver::startPeriod()
+{
+  periodStart = theFrameInfo.time;
+  periodValid = tracking;
+  times.clear();
+  positions.clear();
+  const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
+  startFeatures.ball = ownBall ? theFieldBall.positionOnField : theFieldBall.teamPositionOnField;
+  startFeatures.ballVelocity = ownBall ? Vector2f(theBallModel.estimate.velocity.rotated(theRobotPose.rotation)) : Vector2f::Zero();
+}
+
+void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
+{
+  Vector2f position;
+  const bool seen = findDefender(position);
+  if(seen)
+  {
+    if(!tracking)
+      periodValid = false; // identified anew: this period does not count
+    tracking = true;
+    lastPosition = position;
+    timeWhenLastSeen = theFrameInfo.time;
+  }
+  else if(tracking && static_cast<int>(theFrameInfo.time - timeWhenLastSeen) > lostTimeout)
+  {
+    tracking = false;
+    periodValid = false;
+  }
+  demonstrations.observing = tracking;
+  demonstrations.opponentDefender = lastPosition;
+
+  if(times.empty() && periodStart == 0)
+    startPeriod();
+  if(seen)
+  {
+    if(times.empty())
+      startFeatures.robot = position;
+    times.push_back(theFrameInfo.time);
+    positions.push_back(position);
+  }
+  if(static_cast<int>(theFrameInfo.time - periodStart) < decisionPeriod)
+    return;
+
+  if(periodValid && static_cast<int>(times.size()) >= minSamples)
+  {
+    const Vector2f velocity = fitVelocity(times, positions);
+    // The opponent's own frame is ours turned by half a turn.
+    const DefenderAction::Action observed = classify(-velocity, standSpeed);
+    DefenderDemonstration demonstration;
+    demonstration.features = mirrorState ? startFeatures.mirrored() : startFeatures;
+    demonstration.action = static_cast<std::size_t>(observed) < actionMapping.size() ? actionMapping[observed] : observed;
+    demonstration.start = periodStart;
+    demonstration.end = theFrameInfo.time;
+    demonstration.velocity = mirrorState ? Vector2f(-velocity) : velocity;
+    demonstrations.latest = demonstration;
+    ++demonstrations.count;
+  }
+  startPeriod();
+  if(seen)
+  {
+    startFeatures.robot = position;
+    times.push_back(theFrameInfo.time);
+    positions.push_back(position);
+  }
+}

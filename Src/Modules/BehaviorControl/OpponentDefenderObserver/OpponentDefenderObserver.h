@@ -1,0 +1,86 @@
+/**
+ * @file Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h
+ *
+ * Watches the opponent team's defender and turns what it does into demonstrations for MCSDA's
+ * imitation step. Heuristic (documented in Docs/MCSDA.md):
+ * - Identification: among the opponents in the ObstacleModel (field positions through RobotPose),
+ *   the one closest to the opponent goal centre is its goalkeeper if it is within keeperDistance
+ *   of it; the defender is the closest of the others. Once found, it is tracked by proximity
+ *   (within trackingDistance per frame); when lost for lostTimeout it is identified again.
+ * - Recognition: over each decision period the tracked positions are fitted by a straight line
+ *   (least squares); its slope is the velocity. Turned into the opponent's own frame (a half
+ *   turn), a speed below standSpeed is stand, otherwise the dominant axis gives moveUp (towards
+ *   the goal it attacks) / moveDown, moveLeft / moveRight.
+ * - Mapping: the opponent's action is mapped to ours with actionMapping, its state (positions of
+ *   itself and the ball, ball velocity, at the period's start) is expressed in its own frame when
+ *   mirrorState is set: the paper's manual mapping, kept in the .cfg.
+ * Periods in which the defender was not tracked throughout, or with fewer than minSamples
+ * observations, give no demonstration.
+ *
+ * @author mcsda
+ */
+
+#pragma once
+
+#include "Representations/BehaviorControl/DefenderDemonstrations.h"
+#include "Representations/BehaviorControl/FieldBall.h"
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Modeling/BallModel.h"
+#include "Representations/Modeling/ObstacleModel.h"
+#include "Representations/Modeling/RobotPose.h"
+#include "Tools/Module/Module.h"
+#include <vector>
+
+MODULE(OpponentDefenderObserver,
+{,
+  REQUIRES(BallModel),
+  REQUIRES(FieldBall),
+  REQUIRES(FieldDimensions),
+  REQUIRES(FrameInfo),
+  REQUIRES(ObstacleModel),
+  REQUIRES(RobotPose),
+  PROVIDES(DefenderDemonstrations),
+  LOADS_PARAMETERS(
+  {,
+    (int) decisionPeriod, /**< The length of a demonstration (ms), as the defender's decision period. */
+    (float) standSpeed, /**< Slower than this (mm/s) is stand. */
+    (float) keeperDistance, /**< An opponent this close to its goal centre is its goalkeeper (mm). */
+    (float) trackingDistance, /**< How far the tracked defender may appear to move between frames (mm). */
+    (int) lostTimeout, /**< After this long without seeing it, the defender is identified again (ms). */
+    (int) minSamples, /**< Observations needed in a period. */
+    (int) ballSeenTimeout, /**< The own ball is used if seen this recently, else the team ball (ms). */
+    (bool) mirrorState, /**< Express the opponent's state in its own frame. */
+    (std::vector<DefenderAction::Action>) actionMapping, /**< For each action of the opponent (in its frame, by enum order), ours. */
+  }),
+});
+
+class OpponentDefenderObserver : public OpponentDefenderObserverBase
+{
+public:
+  /**
+   * The action for a velocity in the acting robot's own frame.
+   * @param standSpeed Below this speed: stand.
+   */
+  static DefenderAction::Action classify(const Vector2f& velocity, float standSpeed);
+
+  /** The least-squares slope of positions over times (ms): a velocity in mm/s. */
+  static Vector2f fitVelocity(const std::vector<unsigned>& times, const std::vector<Vector2f>& positions);
+
+private:
+  void update(DefenderDemonstrations& demonstrations) override;
+
+  /** The opponent defender's field position now, if it is seen (tracked or newly identified). */
+  bool findDefender(Vector2f& position);
+
+  void startPeriod();
+
+  bool tracking = false;
+  Vector2f lastPosition = Vector2f::Zero();
+  unsigned timeWhenLastSeen = 0;
+  unsigned periodStart = 0;
+  bool periodValid = false;
+  DefenderFeatures startFeatures; /**< Our-frame state at the period's start. */
+  std::vector<unsigned> times;
+  std::vector<Vector2f> positions;
+};

@@ -1,0 +1,60 @@
+/**
+ * @file Representations/BehaviorControl/DefenderPolicy.cpp
+ *
+ * Evaluation and checking of the defender's decision forest.
+ */
+
+#include "DefenderPolicy.h"
+#include <array>
+
+DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features) const
+{
+  const DefenderFeatureValues values = features.values();
+  std::array<int, DefenderAction::numOfActions> votes = {};
+  for(const DefenderPolicyTree& tree : trees)
+  {
+    const std::vector<DefenderPolicyNode>& nodes = tree.nodes;
+    std::size_t index = 0;
+    // Children always follow their parent, so the walk ends after at most nodes.size() steps.
+    while(index < nodes.size() && nodes[index].feature >= 0 && nodes[index].feature < DefenderFeatures::count)
+    {
+      const DefenderPolicyNode& node = nodes[index];
+      const std::size_t next = static_cast<std::size_t>(values[node.feature] < node.threshold ? node.below : node.above);
+      if(next <= index)
+        break;
+      index = next;
+    }
+    if(index < nodes.size() && nodes[index].feature < 0)
+      ++votes[nodes[index].action];
+  }
+  DefenderAction::Action best = DefenderAction::stand;
+  for(int action = 1; action < DefenderAction::numOfActions; ++action)
+    if(votes[action] > votes[best])
+      best = static_cast<DefenderAction::Action>(action);
+  return best;
+}
+
+std::string DefenderPolicy::check() const
+{
+  if(trees.empty())
+    return "the policy has no trees";
+  for(std::size_t t = 0; t < trees.size(); ++t)
+  {
+    const std::vector<DefenderPolicyNode>& nodes = trees[t].nodes;
+    if(nodes.empty())
+      return "tree " + std::to_string(t) + " has no nodes";
+    for(std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const DefenderPolicyNode& node = nodes[i];
+      const std::string where = "tree " + std::to_string(t) + " node " + std::to_string(i) + ": ";
+      if(node.feature < 0)
+        continue;
+      if(node.feature >= DefenderFeatures::count)
+        return where + "feature " + std::to_string(node.feature) + " does not exist (0 .. " + std::to_string(DefenderFeatures::count - 1) + ")";
+      for(const int child : {node.below, node.above})
+        if(child <= static_cast<int>(i) || child >= static_cast<int>(nodes.size()))
+          return where + "child " + std::to_string(child) + " must be after the node and inside the tree (" + std::to_string(nodes.size()) + " nodes)";
+    }
+  }
+  return "";
+}
