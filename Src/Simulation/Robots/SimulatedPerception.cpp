@@ -5,6 +5,7 @@
 #include "SimulatedPerception.h"
 #include "Simulation/World/SimPhysics.h"
 #include "Tools/Math/BHMath.h"
+#include <algorithm>
 #include <bitset>
 #include <cmath>
 
@@ -41,13 +42,28 @@ bool SimulatedPerception::canSee(const SimModel& model, const WorldState& state,
   return true;
 }
 
+float SimulatedPerception::correlated(float error, float sigma, float dt)
+{
+  const float a = std::exp(-dt / std::max(1e-3f, modelTimeConstant));
+  return a * error + std::sqrt(std::max(0.f, 1.f - a * a)) * random.normal(sigma);
+}
+
 void SimulatedPerception::update(const SimModel& model, const WorldState& state, const SimBallState& delayedBall, RobotPose& robotPose, BallModel& ballModel, ObstacleModel& obstacleModel)
 {
   const SimRobotState& self = state.robots[robot];
   const bool oracle = model.perception.oracle;
+  modelTimeConstant = model.perception.noiseTimeConstant;
+  frameSeconds = lastUpdate == 0 ? 10.f : static_cast<float>(state.time - lastUpdate) / 1000.f; // the first frame draws from the stationary distribution
+  lastUpdate = std::max(1u, state.time);
+  if(!oracle)
+  {
+    poseError.x() = correlated(poseError.x(), model.perception.poseNoise, frameSeconds);
+    poseError.y() = correlated(poseError.y(), model.perception.poseNoise, frameSeconds);
+    rotationError = correlated(rotationError, model.perception.rotationNoise, frameSeconds);
+  }
   const Pose2f own = SimModel::teamToWorld(model.robots[robot].team).inverse() * self.pose;
-  robotPose.translation = own.translation + (oracle ? Vector2f::Zero() : Vector2f(random.normal(model.perception.poseNoise), random.normal(model.perception.poseNoise)));
-  robotPose.rotation = Angle::normalize(own.rotation + (oracle ? 0.f : random.normal(model.perception.rotationNoise)));
+  robotPose.translation = own.translation + (oracle ? Vector2f::Zero() : poseError);
+  robotPose.rotation = Angle::normalize(own.rotation + (oracle ? 0.f : rotationError));
   robotPose.quality = RobotPose::superb;
   robotPose.covariance = Matrix3f::Identity() * (oracle ? 1.f : sqr(model.perception.poseNoise));
   robotPose.timestampLastJump = 0;
@@ -109,7 +125,12 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
     if(!p.oracle && distance > p.obstacleMaxDistance)
       continue;
     if(!p.oracle)
-      relative += Vector2f(random.normal(p.obstacleNoise), random.normal(p.obstacleNoise));
+    {
+      Vector2f& error = obstacleErrors[i];
+      error.x() = correlated(error.x(), p.obstacleNoise, frameSeconds);
+      error.y() = correlated(error.y(), p.obstacleNoise, frameSeconds);
+      relative += error;
+    }
     const bool known = p.oracle || distance < p.obstacleTeamDistance;
     const bool fallen = other.phase == SimRobotState::fallen;
     Obstacle::Type type = Obstacle::someRobot;

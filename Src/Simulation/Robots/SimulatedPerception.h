@@ -6,7 +6,9 @@
  * only within range and the field of view around the head's pan angle, not hidden behind
  * another robot, with distance-dependent noise and latency; otherwise the last estimate rolled
  * on), and its ObstacleModel (other robots within range, noisy, told teammate or opponent when
- * near). With the oracle setting everything is ground truth. Each robot has its own random
+ * near). The pose and obstacle errors are correlated in time (first-order Gauss-Markov with
+ * time constant noiseTimeConstant), as the output of B-Human's filters is, not independent per
+ * frame. With the oracle setting everything is ground truth. Each robot has its own random
  * generator, so perception never changes the world's random sequence.
  */
 
@@ -17,11 +19,12 @@
 #include "Representations/Modeling/RobotPose.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/WorldState.h"
+#include <array>
 
 class SimulatedPerception
 {
 public:
-  SimulatedPerception(int robot, std::uint64_t seed) : robot(robot), random(seed) {}
+  SimulatedPerception(int robot, std::uint64_t seed) : robot(robot), random(seed) { obstacleErrors.fill(Vector2f::Zero()); }
 
   /**
    * Updates the representations for the current frame.
@@ -36,8 +39,17 @@ private:
   void updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, BallModel& ballModel);
   void updateObstacles(const SimModel& model, const WorldState& state, ObstacleModel& obstacleModel);
 
+  /** Moves a correlated error one frame on (dt s): e = a e + sqrt(1 - a^2) sigma n. */
+  float correlated(float error, float sigma, float dt);
+
   int robot;
   SimRandom random;
+  unsigned lastUpdate = 0;
+  Vector2f poseError = Vector2f::Zero();
+  float rotationError = 0.f;
+  std::array<Vector2f, maxSimRobots> obstacleErrors; /**< Zeroed in the constructor (Eigen does not initialise). */
+  float modelTimeConstant = 1.f;
+  float frameSeconds = 0.f;
   bool hasEstimate = false;
   Vector2f estimatePosition = Vector2f::Zero(); /**< The last estimate in the world frame. */
   Vector2f estimateVelocity = Vector2f::Zero();

@@ -87,6 +87,7 @@ STREAMABLE(SimPerceptionParameters,
   (float)(3500.f) obstacleMaxDistance, /**< mm */
   (float)(2000.f) obstacleTeamDistance, /**< Closer obstacles are told teammate or opponent, mm. */
   (float)(40.f) obstacleNoise, /**< mm */
+  (float)(1.f) noiseTimeConstant, /**< Pose and obstacle errors are correlated over about this long (s), as filtered estimates are. */
   (int)(500) teamMessageInterval, /**< How often each robot sends, ms. */
   (int)(100) teamMessageDelay, /**< ms */
   (float)(0.05f) teamMessageDropRate,

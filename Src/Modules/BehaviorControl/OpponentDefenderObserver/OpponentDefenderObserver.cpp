@@ -5,6 +5,7 @@
  */
 
 #include "OpponentDefenderObserver.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -50,26 +51,20 @@ bool OpponentDefenderObserver::findDefender(Vector2f& position)
   std::vector<Vector2f> opponents;
   for(const Obstacle& obstacle : theObstacleModel.obstacles)
     if(obstacle.type == Obstacle::opponent || obstacle.type == Obstacle::fallenOpponent)
-      opponents.push_back(theRobotPose * obstacle.center);
+    {
+      const Vector2f onField = theRobotPose * obstacle.center;
+      if(onField.x() > theFieldDimensions.xPosHalfWayLine)
+        opponents.push_back(onField);
+    }
   if(opponents.empty())
     return false;
-  if(tracking)
-  {
-    float best = std::numeric_limits<float>::max();
-    for(const Vector2f& opponent : opponents)
-      best = std::min(best, (opponent - lastPosition).norm());
-    for(const Vector2f& opponent : opponents)
-      if((opponent - lastPosition).norm() == best && best < trackingDistance)
-      {
-        position = opponent;
-        return true;
-      }
-    return false;
-  }
   // Identify: the opponent nearest to its goal is the goalkeeper if it is close to it; the defender is the nearest of the others.
   const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
   std::sort(opponents.begin(), opponents.end(), [&goal](const Vector2f& a, const Vector2f& b) { return (a - goal).squaredNorm() < (b - goal).squaredNorm(); });
-  const std::size_t defender = (opponents.front() - goal).norm() < keeperDistance ? 1 : 0;
+  const bool keeperSeen = (opponents.front() - goal).norm() < keeperDistance;
+  if(requireGoalkeeper && !keeperSeen)
+    return false; // without the goalkeeper in sight, the nearest robot may be anybody
+  const std::size_t defender = keeperSeen ? 1 : 0;
   if(defender >= opponents.size())
     return false;
   position = opponents[defender];
@@ -79,9 +74,10 @@ bool OpponentDefenderObserver::findDefender(Vector2f& position)
 void OpponentDefenderObserver::startPeriod()
 {
   periodStart = theFrameInfo.time;
-  periodValid = tracking;
+  periodValid = tracking && theGameInfo.state == STATE_PLAYING;
   times.clear();
   positions.clear();
+  distanceSum = 0.f;
   const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
   startFeatures.ball = ownBall ? theFieldBall.positionOnField : theFieldBall.teamPositionOnField;
   startFeatures.ballVelocity = ownBall ? Vector2f(theBallModel.estimate.velocity.rotated(theRobotPose.rotation)) : Vector2f::Zero();
@@ -93,8 +89,9 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
   const bool seen = findDefender(position);
   if(seen)
   {
-    if(!tracking)
-      periodValid = false; // identified anew: this period does not count
+    // A jump means another robot now fits the rule better: a new identity, this period does not count.
+    if(!tracking || (position - lastPosition).norm() > trackingDistance)
+      periodValid = false;
     tracking = true;
     lastPosition = position;
     timeWhenLastSeen = theFrameInfo.time;
@@ -104,6 +101,8 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
     tracking = false;
     periodValid = false;
   }
+  if(theGameInfo.state != STATE_PLAYING)
+    periodValid = false;
   demonstrations.observing = tracking;
   demonstrations.opponentDefender = lastPosition;
 
@@ -115,6 +114,7 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
       startFeatures.robot = position;
     times.push_back(theFrameInfo.time);
     positions.push_back(position);
+    distanceSum += (position - theRobotPose.translation).norm();
   }
   if(static_cast<int>(theFrameInfo.time - periodStart) < decisionPeriod)
     return;
@@ -130,6 +130,7 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
     demonstration.start = periodStart;
     demonstration.end = theFrameInfo.time;
     demonstration.velocity = mirrorState ? Vector2f(-velocity) : velocity;
+    demonstration.distance = distanceSum / static_cast<float>(times.size());
     demonstrations.latest = demonstration;
     ++demonstrations.count;
   }
@@ -139,5 +140,6 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
     startFeatures.robot = position;
     times.push_back(theFrameInfo.time);
     positions.push_back(position);
+    distanceSum += (position - theRobotPose.translation).norm();
   }
 }

@@ -3,10 +3,12 @@
  *
  * Watches the opponent team's defender and turns what it does into demonstrations for MCSDA's
  * imitation step. Heuristic (documented in Docs/MCSDA.md):
- * - Identification: among the opponents in the ObstacleModel (field positions through RobotPose),
- *   the one closest to the opponent goal centre is its goalkeeper if it is within keeperDistance
- *   of it; the defender is the closest of the others. Once found, it is tracked by proximity
- *   (within trackingDistance per frame); when lost for lostTimeout it is identified again.
+ * - Identification: among the opponents in the ObstacleModel (field positions through RobotPose)
+ *   in their own half, the one closest to the opponent goal centre is its goalkeeper if it is
+ *   within keeperDistance of it; the defender is the closest of the others. With requireGoalkeeper,
+ *   only while the goalkeeper is seen as well (an observer that far forward sees the defender too). The rule is applied
+ *   in every frame; when its answer jumps by more than trackingDistance, another robot fits it
+ *   now, and the current period does not count. Unseen for lostTimeout, the defender is lost.
  * - Recognition: over each decision period the tracked positions are fitted by a straight line
  *   (least squares); its slope is the velocity. Turned into the opponent's own frame (a half
  *   turn), a speed below standSpeed is stand, otherwise the dominant axis gives moveUp (towards
@@ -14,8 +16,8 @@
  * - Mapping: the opponent's action is mapped to ours with actionMapping, its state (positions of
  *   itself and the ball, ball velocity, at the period's start) is expressed in its own frame when
  *   mirrorState is set: the paper's manual mapping, kept in the .cfg.
- * Periods in which the defender was not tracked throughout, or with fewer than minSamples
- * observations, give no demonstration.
+ * Only periods of the PLAYING state count; periods in which the defender was not tracked
+ * throughout, or with fewer than minSamples observations, give no demonstration.
  *
  * @author mcsda
  */
@@ -24,6 +26,7 @@
 
 #include "Representations/BehaviorControl/DefenderDemonstrations.h"
 #include "Representations/BehaviorControl/FieldBall.h"
+#include "Representations/Communication/GameInfo.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Modeling/BallModel.h"
@@ -38,6 +41,7 @@ MODULE(OpponentDefenderObserver,
   REQUIRES(FieldBall),
   REQUIRES(FieldDimensions),
   REQUIRES(FrameInfo),
+  REQUIRES(GameInfo),
   REQUIRES(ObstacleModel),
   REQUIRES(RobotPose),
   PROVIDES(DefenderDemonstrations),
@@ -46,7 +50,8 @@ MODULE(OpponentDefenderObserver,
     (int) decisionPeriod, /**< The length of a demonstration (ms), as the defender's decision period. */
     (float) standSpeed, /**< Slower than this (mm/s) is stand. */
     (float) keeperDistance, /**< An opponent this close to its goal centre is its goalkeeper (mm). */
-    (float) trackingDistance, /**< How far the tracked defender may appear to move between frames (mm). */
+    (bool) requireGoalkeeper, /**< Identify only while the goalkeeper is seen too (then the defender is in range as well). */
+    (float) trackingDistance, /**< A larger jump of the identified defender between frames is another robot (mm). */
     (int) lostTimeout, /**< After this long without seeing it, the defender is identified again (ms). */
     (int) minSamples, /**< Observations needed in a period. */
     (int) ballSeenTimeout, /**< The own ball is used if seen this recently, else the team ball (ms). */
@@ -83,4 +88,5 @@ private:
   DefenderFeatures startFeatures; /**< Our-frame state at the period's start. */
   std::vector<unsigned> times;
   std::vector<Vector2f> positions;
+  float distanceSum = 0.f; /**< Of the observations in the period. */
 };

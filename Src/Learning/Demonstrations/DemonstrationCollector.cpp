@@ -1,0 +1,114 @@
+/**
+ * @file Learning/Demonstrations/DemonstrationCollector.cpp
+ */
+
+#include "DemonstrationCollector.h"
+#include "Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h"
+#include "Representations/BehaviorControl/DefenderDemonstrations.h"
+#include "Tools/Global.h"
+
+int RecognitionScore::total() const
+{
+  int sum = 0;
+  for(const auto& row : confusion)
+    for(const int count : row)
+      sum += count;
+  return sum;
+}
+
+int RecognitionScore::correct() const
+{
+  int sum = 0;
+  for(std::size_t i = 0; i < confusion.size(); ++i)
+    sum += confusion[i][i];
+  return sum;
+}
+
+void RecognitionScore::add(const RecognitionScore& other)
+{
+  for(std::size_t i = 0; i < confusion.size(); ++i)
+    for(std::size_t j = 0; j < confusion.size(); ++j)
+      confusion[i][j] += other.confusion[i][j];
+  misidentified += other.misidentified;
+}
+
+DemonstrationCollector::DemonstrationCollector(const Match& match, int learnerTeam) : learnerTeam(learnerTeam), counts(match.model().robots.size(), 0)
+{
+  const SimModel& model = match.model();
+  expert = model.robotIndex(1 - learnerTeam, model.match.defenderNumber);
+  // The recogniser's own parameters, as the learner team's robots read them.
+  Settings settings;
+  settings.scenario = match.setup().scenarios[learnerTeam];
+  Global::Scope scope(settings, match.setup().configDirectory);
+  OpponentDefenderObserverModule::Parameters parameters;
+  loadModuleParameters(parameters, "OpponentDefenderObserver", nullptr);
+  standSpeed = parameters.standSpeed;
+  actionMapping = parameters.actionMapping;
+}
+
+DefenderAction::Action DemonstrationCollector::truth(const std::vector<unsigned>& times, const std::vector<Vector2f>& worldPositions, int expertTeam, float standSpeed,
+  const std::vector<DefenderAction::Action>& actionMapping)
+{
+  const Vector2f velocity = OpponentDefenderObserver::fitVelocity(times, worldPositions).rotated(-SimModel::teamToWorld(expertTeam).rotation);
+  const DefenderAction::Action observed = OpponentDefenderObserver::classify(velocity, standSpeed);
+  return static_cast<std::size_t>(observed) < actionMapping.size() ? actionMapping[observed] : observed;
+}
+
+void DemonstrationCollector::afterStep(const Match& match)
+{
+  if(expert < 0 || !match.thoughtInLastStep())
+    return;
+  const WorldState& state = match.state();
+  expertTrack.emplace_back(state.time, state.robots[expert].pose.translation);
+  const SimModel& model = match.model();
+  // The demonstrations completed in this frame. Several robots apply the identification rule to
+  // what each of them sees; the team's answer is the candidate nearest to the expert's own goal
+  // (in the expert's frame, where the demonstrations are expressed), as the rule itself prefers.
+  const Vector2f expertGoal(model.field.xPosOwnGroundLine, 0.f);
+  const DefenderDemonstration* best = nullptr;
+  for(int i = 0; i < state.robotCount; ++i)
+  {
+    if(model.robots[i].team != learnerTeam)
+      continue;
+    Match& mutableMatch = const_cast<Match&>(match); // the blackboard is only read
+    const DefenderDemonstrations& demonstrations = mutableMatch.robot(i).process().get<DefenderDemonstrations>("DefenderDemonstrations");
+    if(demonstrations.count == counts[i])
+      continue;
+    counts[i] = demonstrations.count;
+    if(!periodsTaken.count(demonstrations.latest.start) &&
+      (!best || (demonstrations.latest.features.robot - expertGoal).norm() < (best->features.robot - expertGoal).norm()))
+      best = &demonstrations.latest;
+  }
+  if(!best)
+    return;
+  const DefenderDemonstration& demonstration = *best;
+  periodsTaken[demonstration.start] = true;
+
+  DefenderSample sample;
+  sample.features = demonstration.features;
+  sample.action = demonstration.action;
+  sample.source = DefenderSample::demonstration;
+  collected.push_back(sample);
+
+  // Ground truth over the same period, from the expert's true positions.
+  std::vector<unsigned> times;
+  std::vector<Vector2f> positions;
+  for(const auto& [time, position] : expertTrack)
+    if(time + model.match.stepDuration >= demonstration.start && time <= demonstration.end + model.match.stepDuration)
+    {
+      times.push_back(time);
+      positions.push_back(position);
+    }
+  const int expertTeam = 1 - learnerTeam;
+  const DefenderAction::Action actual = truth(times, positions, expertTeam, standSpeed, actionMapping);
+  ++recognition.confusion[actual][demonstration.action];
+  if(!positions.empty())
+  {
+    const Vector2f trueStart = SimModel::teamToWorld(expertTeam).inverse() * positions.front();
+    if((trueStart - demonstration.features.robot).norm() > 600.f)
+      ++recognition.misidentified;
+  }
+  // Keep only what a period can still need.
+  while(expertTrack.size() > 200)
+    expertTrack.erase(expertTrack.begin());
+}
