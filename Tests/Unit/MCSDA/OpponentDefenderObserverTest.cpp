@@ -45,3 +45,12 @@ TEST(OpponentDefenderObserverTest, MirroredStateReadsAsOwnFrame)
   EXPECT_EQ(theirs.ballVelocity, Vector2f(-200.f, 0.f)) << "the ball comes towards its goal";
   EXPECT_EQ(theirs.mirrored().robot, ours.robot);
 }
+
+TEST(OpponentDefenderObserverTest, DistanceToTheBallGoalLine)
+{
+  const Vector2f ball(0.f, 0.f), goal(4500.f, 0.f);
+  EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(2000.f, 300.f), ball, goal), 300.f);
+  EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(5000.f, 0.f), ball, goal), 500.f) << "beyond the goal: to the end point";
+  EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(-300.f, 400.f), ball, goal), 500.f) << "behind the ball";
+  EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(3.f, 4.f), ball, ball), 5.f);
+}

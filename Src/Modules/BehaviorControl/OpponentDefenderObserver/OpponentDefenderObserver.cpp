@@ -64,11 +64,24 @@ bool OpponentDefenderObserver::findDefender(Vector2f& position)
   const bool keeperSeen = (opponents.front() - goal).norm() < keeperDistance;
   if(requireGoalkeeper && !keeperSeen)
     return false; // without the goalkeeper in sight, the nearest robot may be anybody
-  const std::size_t defender = keeperSeen ? 1 : 0;
-  if(defender >= opponents.size())
-    return false;
-  position = opponents[defender];
-  return true;
+  // The defender guards the line from the ball to its goal: the nearest other opponent close to it.
+  const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
+  const Vector2f ball = ownBall ? theFieldBall.positionOnField : theFieldBall.teamPositionOnField;
+  for(std::size_t i = keeperSeen ? 1 : 0; i < opponents.size(); ++i)
+    if(distanceToSegment(opponents[i], ball, goal) < maxLineDistance)
+    {
+      position = opponents[i];
+      return true;
+    }
+  return false;
+}
+
+float OpponentDefenderObserver::distanceToSegment(const Vector2f& point, const Vector2f& a, const Vector2f& b)
+{
+  const Vector2f ab = b - a;
+  const float length2 = ab.squaredNorm();
+  const float t = length2 > 0.f ? std::max(0.f, std::min(1.f, (point - a).dot(ab) / length2)) : 0.f;
+  return (a + ab * t - point).norm();
 }
 
 void OpponentDefenderObserver::startPeriod()

@@ -5,8 +5,10 @@
  * imitation step. Heuristic (documented in Docs/MCSDA.md):
  * - Identification: among the opponents in the ObstacleModel (field positions through RobotPose)
  *   in their own half, the one closest to the opponent goal centre is its goalkeeper if it is
- *   within keeperDistance of it; the defender is the closest of the others. With requireGoalkeeper,
- *   only while the goalkeeper is seen as well (an observer that far forward sees the defender too). The rule is applied
+ *   within keeperDistance of it; the defender is the closest of the others that stands within
+ *   maxLineDistance of the line from the ball to that goal (where a defender guards). With
+ *   requireGoalkeeper, only while the goalkeeper is seen as well (an observer that far forward
+ *   sees the defender too). The rule is applied
  *   in every frame; when its answer jumps by more than trackingDistance, another robot fits it
  *   now, and the current period does not count. Unseen for lostTimeout, the defender is lost.
  * - Recognition: over each decision period the tracked positions are fitted by a straight line
@@ -51,6 +53,7 @@ MODULE(OpponentDefenderObserver,
     (float) standSpeed, /**< Slower than this (mm/s) is stand. */
     (float) keeperDistance, /**< An opponent this close to its goal centre is its goalkeeper (mm). */
     (bool) requireGoalkeeper, /**< Identify only while the goalkeeper is seen too (then the defender is in range as well). */
+    (float) maxLineDistance, /**< The defender stands at most this far from the line between the ball and its goal (mm). */
     (float) trackingDistance, /**< A larger jump of the identified defender between frames is another robot (mm). */
     (int) lostTimeout, /**< After this long without seeing it, the defender is identified again (ms). */
     (int) minSamples, /**< Observations needed in a period. */
@@ -68,6 +71,9 @@ public:
    * @param standSpeed Below this speed: stand.
    */
   static DefenderAction::Action classify(const Vector2f& velocity, float standSpeed);
+
+  /** The distance of a point from the segment a-b. */
+  static float distanceToSegment(const Vector2f& point, const Vector2f& a, const Vector2f& b);
 
   /** The least-squares slope of positions over times (ms): a velocity in mm/s. */
   static Vector2f fitVelocity(const std::vector<unsigned>& times, const std::vector<Vector2f>& positions);
