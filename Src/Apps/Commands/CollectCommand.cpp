@@ -22,7 +22,7 @@ namespace
 {
   const char* const usage =
     "Usage: mcsda collect [--matches N] [--seed S] [--learner SCENARIO] [--opponent SCENARIO]\n"
-    "                     [--duration S] [--out FILE] [--threads T] [--config DIR] [--quiet]\n\n"
+    "                     [--duration S] [--out FILE] [--threads T] [--config DIR] [--oracle] [--quiet]\n\n"
     "Plays N matches (seeds S, S+1, ...) of the learner team (first team, default scenario Default)\n"
     "against the expert team (second team, default DirectAttack); the learner's robots watch the\n"
     "expert's defender (OpponentDefenderObserver, with simulated perception noise) and every decision\n"
@@ -31,7 +31,8 @@ namespace
     "  --matches N   default 20          --seed S     default 1\n"
     "  --duration S  playing time per match in seconds (default referee.cfg's, 1200)\n"
     "  --out FILE    default demonstrations.dat\n"
-    "  --threads T   matches at once (default 2); the dataset does not depend on it\n";
+    "  --threads T   matches at once (default 2); the dataset does not depend on it\n"
+    "  --oracle      ground-truth perception (the recogniser's accuracy without noise)\n";
 
   struct Job
   {
@@ -71,6 +72,11 @@ namespace
       if(option == "--quiet")
       {
         quiet = true;
+        continue;
+      }
+      if(option == "--oracle")
+      {
+        setup.oracle = 1;
         continue;
       }
       const std::string value = i + 1 < arguments.size() ? arguments[++i] : std::string();

@@ -38,6 +38,8 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
   theRobotInfo = &p.get<RobotInfo>("RobotInfo");
   theExtendedGameInfo = &p.get<ExtendedGameInfo>("ExtendedGameInfo");
   theMotionInfo = &p.get<MotionInfo>("MotionInfo");
+  theOdometryData = &p.get<OdometryData>("OdometryData");
+  odometryOrigin = robot.startPose;
   theRobotPose = &p.get<RobotPose>("RobotPose");
   theBallModel = &p.get<BallModel>("BallModel");
   theObstacleModel = &p.get<ObstacleModel>("ObstacleModel");
@@ -61,6 +63,8 @@ void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBa
 
   gameController.update(model, state, *theGameInfo, *theOwnTeamInfo, *theOpponentTeamInfo, *theRobotInfo, *theExtendedGameInfo, *theFrameInfo, *theMotionInfo);
   perception.update(model, state, delayedBall, *theRobotPose, *theBallModel, *theObstacleModel);
+  // The walk's odometry is taken as exact: the robot's true motion since the start.
+  static_cast<Pose2f&>(*theOdometryData) = odometryOrigin.inverse() * self.pose;
   communication.receive(index, *theTeamData);
   updateTeamBall(state.time);
   const Clock::time_point inputsDone = profile ? Clock::now() : Clock::time_point();

@@ -16,6 +16,7 @@
 #include "Representations/Modeling/TeamBallModel.h"
 #include "Representations/MotionControl/HeadMotionRequest.h"
 #include "Representations/MotionControl/MotionRequest.h"
+#include "Representations/MotionControl/OdometryData.h"
 #include "SimulatedGameController.h"
 #include "SimulatedPerception.h"
 #include "SimulatedTeamCommunication.h"
@@ -61,6 +62,7 @@ private:
   SimulatedPerception perception;
   SimulatedGameController gameController;
   float frameSeconds;
+  Pose2f odometryOrigin; /**< The start pose: odometry is the motion since then. */
 
   // Inputs, written every frame.
   FrameInfo* theFrameInfo;
@@ -70,6 +72,7 @@ private:
   RobotInfo* theRobotInfo;
   ExtendedGameInfo* theExtendedGameInfo;
   MotionInfo* theMotionInfo;
+  OdometryData* theOdometryData;
   RobotPose* theRobotPose;
   BallModel* theBallModel;
   ObstacleModel* theObstacleModel;

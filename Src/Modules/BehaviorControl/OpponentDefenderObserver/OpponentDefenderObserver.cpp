@@ -46,31 +46,39 @@ Vector2f OpponentDefenderObserver::fitVelocity(const std::vector<unsigned>& time
   return varT > 0.0 ? Vector2f(cov / static_cast<float>(varT) * 1000.f) : Vector2f::Zero();
 }
 
-bool OpponentDefenderObserver::findDefender(Vector2f& position)
+bool OpponentDefenderObserver::findDefender(Vector2f& position, Vector2f& inOdometry)
 {
   std::vector<Vector2f> opponents;
+  std::vector<Vector2f> relative;
   for(const Obstacle& obstacle : theObstacleModel.obstacles)
     if(obstacle.type == Obstacle::opponent || obstacle.type == Obstacle::fallenOpponent)
     {
       const Vector2f onField = theRobotPose * obstacle.center;
       if(onField.x() > theFieldDimensions.xPosHalfWayLine)
+      {
         opponents.push_back(onField);
+        relative.push_back(obstacle.center);
+      }
     }
   if(opponents.empty())
     return false;
   // Identify: the opponent nearest to its goal is the goalkeeper if it is close to it; the defender is the nearest of the others.
   const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
-  std::sort(opponents.begin(), opponents.end(), [&goal](const Vector2f& a, const Vector2f& b) { return (a - goal).squaredNorm() < (b - goal).squaredNorm(); });
-  const bool keeperSeen = (opponents.front() - goal).norm() < keeperDistance;
+  std::vector<std::size_t> order(opponents.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return (opponents[a] - goal).squaredNorm() < (opponents[b] - goal).squaredNorm(); });
+  const bool keeperSeen = (opponents[order.front()] - goal).norm() < keeperDistance;
   if(requireGoalkeeper && !keeperSeen)
     return false; // without the goalkeeper in sight, the nearest robot may be anybody
   // The defender guards the line from the ball to its goal: the nearest other opponent close to it.
   const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
   const Vector2f ball = ownBall ? theFieldBall.positionOnField : theFieldBall.teamPositionOnField;
-  for(std::size_t i = keeperSeen ? 1 : 0; i < opponents.size(); ++i)
-    if(distanceToSegment(opponents[i], ball, goal) < maxLineDistance)
+  for(std::size_t k = keeperSeen ? 1 : 0; k < order.size(); ++k)
+    if(distanceToSegment(opponents[order[k]], ball, goal) < maxLineDistance)
     {
-      position = opponents[i];
+      position = opponents[order[k]];
+      inOdometry = theOdometryData * relative[order[k]];
       return true;
     }
   return false;
@@ -98,8 +106,8 @@ void OpponentDefenderObserver::startPeriod()
 
 void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
 {
-  Vector2f position;
-  const bool seen = findDefender(position);
+  Vector2f position, inOdometry;
+  const bool seen = findDefender(position, inOdometry);
   if(seen)
   {
     // A jump means another robot now fits the rule better: a new identity, this period does not count.
@@ -126,7 +134,7 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
     if(times.empty())
       startFeatures.robot = position;
     times.push_back(theFrameInfo.time);
-    positions.push_back(position);
+    positions.push_back(inOdometry);
     distanceSum += (position - theRobotPose.translation).norm();
   }
   if(static_cast<int>(theFrameInfo.time - periodStart) < decisionPeriod)
@@ -134,7 +142,8 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
 
   if(periodValid && static_cast<int>(times.size()) >= minSamples)
   {
-    const Vector2f velocity = fitVelocity(times, positions);
+    // Fitted in the odometry frame, turned into the field frame with the current estimate.
+    const Vector2f velocity = fitVelocity(times, positions).rotated(theRobotPose.rotation - theOdometryData.rotation);
     // The opponent's own frame is ours turned by half a turn.
     const DefenderAction::Action observed = classify(-velocity, standSpeed);
     DefenderDemonstration demonstration;
@@ -152,7 +161,7 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
   {
     startFeatures.robot = position;
     times.push_back(theFrameInfo.time);
-    positions.push_back(position);
+    positions.push_back(inOdometry);
     distanceSum += (position - theRobotPose.translation).norm();
   }
 }

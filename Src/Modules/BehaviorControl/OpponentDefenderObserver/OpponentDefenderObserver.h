@@ -11,8 +11,9 @@
  *   sees the defender too). The rule is applied
  *   in every frame; when its answer jumps by more than trackingDistance, another robot fits it
  *   now, and the current period does not count. Unseen for lostTimeout, the defender is lost.
- * - Recognition: over each decision period the tracked positions are fitted by a straight line
- *   (least squares); its slope is the velocity. Turned into the opponent's own frame (a half
+ * - Recognition: over each decision period the tracked positions, in the odometry frame (so that
+ *   the observer's own localisation jitter does not enter), are fitted by a straight line (least
+ *   squares); its slope, turned into the field frame, is the velocity. Turned into the opponent's own frame (a half
  *   turn), a speed below standSpeed is stand, otherwise the dominant axis gives moveUp (towards
  *   the goal it attacks) / moveDown, moveLeft / moveRight.
  * - Mapping: the opponent's action is mapped to ours with actionMapping, its state (positions of
@@ -34,6 +35,7 @@
 #include "Representations/Modeling/BallModel.h"
 #include "Representations/Modeling/ObstacleModel.h"
 #include "Representations/Modeling/RobotPose.h"
+#include "Representations/MotionControl/OdometryData.h"
 #include "Tools/Module/Module.h"
 #include <vector>
 
@@ -45,6 +47,7 @@ MODULE(OpponentDefenderObserver,
   REQUIRES(FrameInfo),
   REQUIRES(GameInfo),
   REQUIRES(ObstacleModel),
+  REQUIRES(OdometryData),
   REQUIRES(RobotPose),
   PROVIDES(DefenderDemonstrations),
   LOADS_PARAMETERS(
@@ -82,7 +85,7 @@ private:
   void update(DefenderDemonstrations& demonstrations) override;
 
   /** The opponent defender's field position now, if it is seen (tracked or newly identified). */
-  bool findDefender(Vector2f& position);
+  bool findDefender(Vector2f& position, Vector2f& inOdometry);
 
   void startPeriod();
 
