@@ -66,3 +66,13 @@ endforeach()
 # The mesh import test scene (OBJ, STL and PLY files as appearances) passes too.
 add_test(NAME App.SceneCheck.MeshImport COMMAND mcsda scene check ${CMAKE_CURRENT_SOURCE_DIR}/Data/Scenes/MeshImport.ros2)
 set_tests_properties(App.SceneCheck.MeshImport PROPERTIES FAIL_REGULAR_EXPRESSION "warning")
+
+# The match and collect commands: a short match prints its table; bad options and scenarios are refused.
+add_test(NAME App.MatchShortGame COMMAND mcsda match --duration 60 --quiet --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.MatchShortGame PROPERTIES PASS_REGULAR_EXPRESSION "score: [0-9]+ : [0-9]+.*defender")
+add_test(NAME App.MatchRejectsUnknownOption COMMAND mcsda match --bogus)
+set_tests_properties(App.MatchRejectsUnknownOption PROPERTIES PASS_REGULAR_EXPRESSION "unknown option '--bogus'")
+add_test(NAME App.MatchRejectsUnknownScenario COMMAND mcsda match --away NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.MatchRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle'")
+add_test(NAME App.CollectRejectsUnknownScenario COMMAND mcsda collect --opponent NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle'")

@@ -13,6 +13,7 @@
 #include "Simulation/Scene/SceneError.h"
 #include "Tools/Module/ModuleManager.h"
 #include "Tools/Streams/SimpleMap.h"
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -103,6 +104,12 @@ namespace
       {
         setup.oracle = 1;
         continue;
+      }
+      static const char* const withValue[] = {"--scene", "--seed", "--duration", "--matches", "--threads", "--home", "--away", "--log", "--json", "--config"};
+      if(std::find(std::begin(withValue), std::end(withValue), option) == std::end(withValue))
+      {
+        std::cerr << "mcsda match: unknown option '" << option << "' (see mcsda match --help)\n";
+        return CommandLine::badInput;
       }
       if(i + 1 >= arguments.size())
       {
