@@ -7,16 +7,11 @@
 
 #include "CommandLine.h"
 #include "Learning/Demonstrations/DemonstrationCollector.h"
-#include "Simulation/Scene/SceneError.h"
-#include "Tools/Module/ModuleManager.h"
-#include "Tools/Streams/SimpleMap.h"
-#include <atomic>
+#include "Simulation/Match/MatchSeries.h"
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <thread>
 
 namespace
 {
@@ -39,20 +34,6 @@ namespace
     std::vector<DefenderSample> samples;
     RecognitionScore score;
   };
-
-  bool number(const std::string& text, long long& value)
-  {
-    try
-    {
-      std::size_t used = 0;
-      value = std::stoll(text, &used);
-      return used == text.size();
-    }
-    catch(const std::exception&)
-    {
-      return false;
-    }
-  }
 
   int run(const std::vector<std::string>& arguments)
   {
@@ -81,13 +62,13 @@ namespace
       }
       const std::string value = i + 1 < arguments.size() ? arguments[++i] : std::string();
       long long n = 0;
-      if(option == "--matches" && number(value, n) && n >= 1)
+      if(option == "--matches" && CommandLine::parseInteger(value, n) && n >= 1)
         matches = n;
-      else if(option == "--seed" && number(value, n) && n >= 0)
+      else if(option == "--seed" && CommandLine::parseInteger(value, n) && n >= 0)
         seed = n;
-      else if(option == "--threads" && number(value, n) && n >= 1 && n <= 64)
+      else if(option == "--threads" && CommandLine::parseInteger(value, n) && n >= 1 && n <= 64)
         threads = n;
-      else if(option == "--duration" && number(value, n) && n > 0)
+      else if(option == "--duration" && CommandLine::parseInteger(value, n) && n > 0)
         duration = n;
       else if(option == "--learner" && !value.empty())
         setup.scenarios[0] = value;
@@ -107,53 +88,31 @@ namespace
     setup.scene = setup.configDirectory + "/Scenes/Game5vs5.ros2";
     if(duration > 0)
       setup.halfDuration = static_cast<int>(duration * 1000 / 2);
-    for(const std::string& scenario : setup.scenarios)
-      if(!std::filesystem::is_directory(setup.configDirectory + "/Scenarios/" + scenario))
-      {
-        std::cerr << "mcsda collect: no scenario '" << scenario << "' in " << setup.configDirectory << "/Scenarios\n";
-        return CommandLine::badInput;
-      }
-    try
+    const std::string missing = CommandLine::missingScenario(setup.configDirectory, {setup.scenarios[0], setup.scenarios[1]});
+    if(!missing.empty())
     {
+      std::cerr << "mcsda collect: no scenario '" << missing << "' in " << setup.configDirectory << "/Scenarios\n";
+      return CommandLine::badInput;
+    }
+    return CommandLine::runLoading("mcsda collect", [&]() -> int {
       const auto start = std::chrono::steady_clock::now();
       std::vector<Job> jobs(static_cast<std::size_t>(matches));
-      std::atomic<std::size_t> next{0};
-      std::atomic<int> done{0};
+      int done = 0;
       std::mutex mutex;
-      std::exception_ptr failure;
-      auto worker = [&] {
-        for(std::size_t j = next++; j < jobs.size(); j = next++)
-          try
-          {
-            MatchSetup one = setup;
-            one.seed = static_cast<std::uint64_t>(seed) + j;
-            Match match(one);
-            DemonstrationCollector collector(match, 0);
-            while(match.step())
-              collector.afterStep(match);
-            jobs[j].samples = collector.samples();
-            jobs[j].score = collector.score();
-            std::lock_guard<std::mutex> lock(mutex);
-            ++done;
-            if(!quiet)
-              std::fprintf(stderr, "\rmatch %d of %lld: %zu demonstrations", done.load(), matches, jobs[j].samples.size());
-          }
-          catch(...)
-          {
-            std::lock_guard<std::mutex> lock(mutex);
-            if(!failure)
-              failure = std::current_exception();
-            next = jobs.size();
-          }
-      };
-      std::vector<std::thread> pool;
-      for(long long t = 1; t < threads; ++t)
-        pool.emplace_back(worker);
-      worker();
-      for(std::thread& thread : pool)
-        thread.join();
-      if(failure)
-        std::rethrow_exception(failure);
+      MatchSeries::runInParallel(jobs.size(), static_cast<int>(threads), [&](std::size_t j) {
+        MatchSetup one = setup;
+        one.seed = static_cast<std::uint64_t>(seed) + j;
+        Match match(one);
+        DemonstrationCollector collector(match, 0);
+        while(match.step())
+          collector.afterStep(match);
+        jobs[j].samples = collector.samples();
+        jobs[j].score = collector.score();
+        std::lock_guard<std::mutex> lock(mutex);
+        ++done;
+        if(!quiet)
+          std::fprintf(stderr, "\rmatch %d of %lld: %zu demonstrations", done, matches, jobs[j].samples.size());
+      });
       if(!quiet)
         std::fprintf(stderr, "\n");
 
@@ -178,27 +137,7 @@ namespace
       }
       std::printf("\n%.1f s wall on %lld threads\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), threads);
       return 0;
-    }
-    catch(const SceneError& error)
-    {
-      std::cerr << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    catch(const ConfigError& error)
-    {
-      std::cerr << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    catch(const ModuleGraphError& error)
-    {
-      std::cerr << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    catch(const std::runtime_error& error)
-    {
-      std::cerr << "mcsda collect: " << error.what() << "\n";
-      return 1;
-    }
+    });
   }
 }
 

@@ -5,6 +5,11 @@
  */
 
 #include "CommandLine.h"
+#include "Simulation/Scene/SceneError.h"
+#include "Tools/Module/ModuleManager.h"
+#include "Tools/Streams/SimpleMap.h"
+#include <filesystem>
+#include <iostream>
 #include <sys/stat.h>
 
 std::vector<const CommandLine::Command*>& CommandLine::commands()
@@ -29,4 +34,52 @@ bool CommandLine::wantsHelp(const std::vector<std::string>& arguments)
     if(argument == "-h" || argument == "--help")
       return true;
   return false;
+}
+
+bool CommandLine::parseInteger(const std::string& text, long long& value)
+{
+  try
+  {
+    std::size_t used = 0;
+    value = std::stoll(text, &used);
+    return used == text.size();
+  }
+  catch(const std::exception&)
+  {
+    return false;
+  }
+}
+
+std::string CommandLine::missingScenario(const std::string& configDirectory, const std::vector<std::string>& scenarios)
+{
+  for(const std::string& scenario : scenarios)
+    if(!std::filesystem::is_directory(configDirectory + "/Scenarios/" + scenario))
+      return scenario;
+  return "";
+}
+
+int CommandLine::runLoading(const char* command, const std::function<int()>& job)
+{
+  try
+  {
+    return job();
+  }
+  catch(const SceneError& error)
+  {
+    std::cerr << error.what() << "\n";
+  }
+  catch(const ConfigError& error)
+  {
+    std::cerr << error.what() << "\n";
+  }
+  catch(const ModuleGraphError& error)
+  {
+    std::cerr << error.what() << "\n";
+  }
+  catch(const std::runtime_error& error)
+  {
+    std::cerr << command << ": " << error.what() << "\n";
+    return 1;
+  }
+  return badInput;
 }

@@ -7,6 +7,7 @@
 
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,19 @@ namespace CommandLine
 
   /** Whether arguments contain -h or --help. */
   bool wantsHelp(const std::vector<std::string>& arguments);
+
+  /** Parses a whole text as an integer. */
+  bool parseInteger(const std::string& text, long long& value);
+
+  /** The first of the scenarios that has no folder Scenarios/<name> in configDirectory, or "" if all exist. */
+  std::string missingScenario(const std::string& configDirectory, const std::vector<std::string>& scenarios);
+
+  /**
+   * Runs a job that loads scenes and configurations: a SceneError, ConfigError or
+   * ModuleGraphError is printed as it is and gives badInput, another std::runtime_error is
+   * printed after "command: " and gives 1.
+   */
+  int runLoading(const char* command, const std::function<int()>& job);
 }
 
 #define MCSDA_COMMAND(variable, name, summary, usage, run) \

@@ -10,14 +10,10 @@
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/Match/MatchSeries.h"
-#include "Simulation/Scene/SceneError.h"
-#include "Tools/Module/ModuleManager.h"
-#include "Tools/Streams/SimpleMap.h"
 #include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -53,20 +49,6 @@ namespace
   void onInterrupt(int)
   {
     interrupted = 1;
-  }
-
-  bool parseNumber(const std::string& text, long long& value)
-  {
-    try
-    {
-      std::size_t used = 0;
-      value = std::stoll(text, &used);
-      return used == text.size();
-    }
-    catch(const std::exception&)
-    {
-      return false;
-    }
   }
 
   void printProgress(const Match& match, double seconds)
@@ -120,13 +102,13 @@ namespace
       long long number = 0;
       if(option == "--scene")
         setup.scene = value;
-      else if(option == "--seed" && parseNumber(value, number) && number >= 0)
+      else if(option == "--seed" && CommandLine::parseInteger(value, number) && number >= 0)
         setup.seed = static_cast<std::uint64_t>(number);
-      else if(option == "--duration" && parseNumber(value, number) && number > 0 && number <= 24 * 3600)
+      else if(option == "--duration" && CommandLine::parseInteger(value, number) && number > 0 && number <= 24 * 3600)
         duration = number;
-      else if(option == "--matches" && parseNumber(value, number) && number >= 1 && number <= 100000)
+      else if(option == "--matches" && CommandLine::parseInteger(value, number) && number >= 1 && number <= 100000)
         matches = number;
-      else if(option == "--threads" && parseNumber(value, number) && number >= 1 && number <= 64)
+      else if(option == "--threads" && CommandLine::parseInteger(value, number) && number >= 1 && number <= 64)
         threads = number;
       else if(option == "--home" && !value.empty())
         setup.scenarios[0] = value;
@@ -149,19 +131,18 @@ namespace
       setup.scene = setup.configDirectory + "/Scenes/Game5vs5.ros2";
     if(duration > 0)
       setup.halfDuration = static_cast<int>(duration * 1000 / 2);
-    for(const std::string& scenario : setup.scenarios)
-      if(!std::filesystem::is_directory(setup.configDirectory + "/Scenarios/" + scenario))
-      {
-        std::cerr << "mcsda match: no scenario '" << scenario << "' in " << setup.configDirectory << "/Scenarios\n";
-        return CommandLine::badInput;
-      }
+    const std::string missing = CommandLine::missingScenario(setup.configDirectory, {setup.scenarios[0], setup.scenarios[1]});
+    if(!missing.empty())
+    {
+      std::cerr << "mcsda match: no scenario '" << missing << "' in " << setup.configDirectory << "/Scenarios\n";
+      return CommandLine::badInput;
+    }
     if(matches > 1 && (!logFile.empty() || !jsonFile.empty()))
     {
       std::cerr << "mcsda match: --log and --json are for a single match, not with --matches\n";
       return CommandLine::badInput;
     }
-    try
-    {
+    return CommandLine::runLoading("mcsda match", [&]() -> int {
       if(matches > 1)
       {
         std::vector<std::uint64_t> seeds;
@@ -224,27 +205,7 @@ namespace
       if(!jsonFile.empty())
         File::writeAtomically(jsonFile, MatchReport::json(match));
       return 0;
-    }
-    catch(const SceneError& error)
-    {
-      std::cerr << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    catch(const ConfigError& error)
-    {
-      std::cerr << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    catch(const ModuleGraphError& error)
-    {
-      std::cerr << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    catch(const std::runtime_error& error)
-    {
-      std::cerr << "mcsda match: " << error.what() << "\n";
-      return 1;
-    }
+    });
   }
 }
 

@@ -4,7 +4,6 @@
 
 #include "DemonstrationCollector.h"
 #include "Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h"
-#include "Representations/BehaviorControl/DefenderDemonstrations.h"
 #include "Tools/Global.h"
 
 int RecognitionScore::total() const
@@ -32,9 +31,13 @@ void RecognitionScore::add(const RecognitionScore& other)
   misidentified += other.misidentified;
 }
 
-DemonstrationCollector::DemonstrationCollector(const Match& match, int learnerTeam) : learnerTeam(learnerTeam), counts(match.model().robots.size(), 0)
+DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : learnerTeam(learnerTeam)
 {
   const SimModel& model = match.model();
+  for(std::size_t i = 0; i < model.robots.size(); ++i)
+    if(model.robots[i].team == learnerTeam)
+      observers.push_back(&match.robot(static_cast<int>(i)).process().get<DefenderDemonstrations>("DefenderDemonstrations"));
+  counts.assign(observers.size(), 0);
   expert = model.robotIndex(1 - learnerTeam, model.match.defenderNumber);
   // The recogniser's own parameters, as the learner team's robots read them.
   Settings settings;
@@ -66,12 +69,9 @@ void DemonstrationCollector::afterStep(const Match& match)
   // (in the expert's frame, where the demonstrations are expressed), as the rule itself prefers.
   const Vector2f expertGoal(model.field.xPosOwnGroundLine, 0.f);
   const DefenderDemonstration* best = nullptr;
-  for(int i = 0; i < state.robotCount; ++i)
+  for(std::size_t i = 0; i < observers.size(); ++i)
   {
-    if(model.robots[i].team != learnerTeam)
-      continue;
-    Match& mutableMatch = const_cast<Match&>(match); // the blackboard is only read
-    const DefenderDemonstrations& demonstrations = mutableMatch.robot(i).process().get<DefenderDemonstrations>("DefenderDemonstrations");
+    const DefenderDemonstrations& demonstrations = *observers[i];
     if(demonstrations.count == counts[i])
       continue;
     counts[i] = demonstrations.count;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "Learning/Dataset/DefenderDataset.h"
+#include "Representations/BehaviorControl/DefenderDemonstrations.h"
 #include "Simulation/Match/Match.h"
 #include <array>
 #include <map>
@@ -35,7 +36,7 @@ public:
    * @param learnerTeam The team whose robots observe (0 or 1); the other team's player
    *        model.match.defenderNumber is the expert.
    */
-  DemonstrationCollector(const Match& match, int learnerTeam);
+  DemonstrationCollector(Match& match, int learnerTeam);
 
   /** Call after every Match::step(). */
   void afterStep(const Match& match);
@@ -52,7 +53,8 @@ private:
   int expert = -1; /**< Robot index of the expert defender. */
   float standSpeed = 60.f;
   std::vector<DefenderAction::Action> actionMapping;
-  std::vector<unsigned> counts; /**< Per robot: demonstrations seen so far. */
+  std::vector<const DefenderDemonstrations*> observers; /**< The learner robots' demonstrations (in their blackboards). */
+  std::vector<unsigned> counts; /**< Per observer: demonstrations seen so far. */
   std::map<unsigned, bool> periodsTaken; /**< Period start -> already collected. */
   std::vector<std::pair<unsigned, Vector2f>> expertTrack; /**< Its true world positions at the behaviour frames. */
   std::vector<DefenderSample> collected;

@@ -37,34 +37,24 @@ MatchResult MatchSeries::play(const MatchSetup& setup)
   return result;
 }
 
-std::vector<MatchResult> MatchSeries::play(const MatchSetup& setup, const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(const MatchResult&, std::size_t)>& done)
+void MatchSeries::runInParallel(std::size_t count, int threads, const std::function<void(std::size_t)>& job)
 {
-  std::vector<MatchResult> results(seeds.size());
   std::atomic<std::size_t> next{0};
-  std::size_t finished = 0;
   std::mutex mutex;
   std::exception_ptr failure;
   auto worker = [&] {
-    for(std::size_t i = next++; i < seeds.size(); i = next++)
-    {
+    for(std::size_t i = next++; i < count; i = next++)
       try
       {
-        MatchSetup one = setup;
-        one.seed = seeds[i];
-        results[i] = play(one);
-        std::lock_guard<std::mutex> lock(mutex);
-        ++finished;
-        if(done)
-          done(results[i], finished);
+        job(i);
       }
       catch(...)
       {
         std::lock_guard<std::mutex> lock(mutex);
         if(!failure)
           failure = std::current_exception();
-        next = seeds.size();
+        next = count;
       }
-    }
   };
   std::vector<std::thread> pool;
   for(int t = 1; t < std::max(1, threads); ++t)
@@ -74,6 +64,22 @@ std::vector<MatchResult> MatchSeries::play(const MatchSetup& setup, const std::v
     thread.join();
   if(failure)
     std::rethrow_exception(failure);
+}
+
+std::vector<MatchResult> MatchSeries::play(const MatchSetup& setup, const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(const MatchResult&, std::size_t)>& done)
+{
+  std::vector<MatchResult> results(seeds.size());
+  std::size_t finished = 0;
+  std::mutex mutex;
+  runInParallel(seeds.size(), threads, [&](std::size_t i) {
+    MatchSetup one = setup;
+    one.seed = seeds[i];
+    results[i] = play(one);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++finished;
+    if(done)
+      done(results[i], finished);
+  });
   return results;
 }
 

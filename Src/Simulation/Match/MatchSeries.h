@@ -28,6 +28,12 @@ struct MatchResult
 namespace MatchSeries
 {
   /**
+   * Calls job(0) ... job(count - 1) on `threads` threads (the caller's among them), each index
+   * once. The first exception a job throws stops the others from starting and is rethrown.
+   */
+  void runInParallel(std::size_t count, int threads, const std::function<void(std::size_t)>& job);
+
+  /**
    * Plays one match per seed (setup.seed is replaced), on `threads` threads.
    * @param done Called (under a lock) after each match with the number done so far.
    */
