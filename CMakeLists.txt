@@ -22,6 +22,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+# OpenCV for the learning tools (ring 3 only): core and ml. Debian ships no OpenCVConfig.cmake
+# with the per-module -dev packages, so headers and libraries are found directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
+add_library(mcsda_opencv INTERFACE)
+target_include_directories(mcsda_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(mcsda_opencv INTERFACE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY})
 
 # The B-Human 2021 API as seen by every ring: include root Src/, Eigen, and the forced
 # include of the precompiled header, exactly as B-Human's own build does it.
@@ -75,7 +83,7 @@ file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp
   ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/*.cpp)
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
-target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP)
+target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 add_executable(mcsda ${CMAKE_SOURCE_DIR}/Src/Apps/mcsda/Main.cpp)

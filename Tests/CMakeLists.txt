@@ -76,3 +76,45 @@ add_test(NAME App.MatchRejectsUnknownScenario COMMAND mcsda match --away NoSuchS
 set_tests_properties(App.MatchRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle'")
 add_test(NAME App.CollectRejectsUnknownScenario COMMAND mcsda collect --opponent NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
 set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle'")
+
+# ---------------------------------------------------------------------------------------------
+# Make/install-plugin (Docs/Integration.md) on small fake B-Human 2021-style trees written by the
+# test: files copied, providers and deck entry in, idempotent, --uninstall restores the originals
+# byte for byte, changed files and non-trees refused. Needs only bash and coreutils.
+add_test(NAME Plugin.InstallIntoTree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/installPlugin.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/InstallPlugin)
+set_tests_properties(Plugin.InstallIntoTree PROPERTIES PASS_REGULAR_EXPRESSION "install-plugin: all checks passed")
+
+# ---- mcsda learn and mcsda policy info (Docs/MCSDA.md, Classifiers) ----
+add_test(NAME App.PolicyInfoShippedPolicy COMMAND mcsda policy info ${CMAKE_SOURCE_DIR}/Config/Policies/mcsdaDefender.cfg)
+set_tests_properties(App.PolicyInfoShippedPolicy PROPERTIES PASS_REGULAR_EXPRESSION "trees: 1.*nodes: 13.*check: valid")
+add_test(NAME App.PolicyInfoRejectsMalformed COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)
+set_tests_properties(App.PolicyInfoRejectsMalformed PROPERTIES PASS_REGULAR_EXPRESSION "malformed.cfg:8: .*jump")
+add_test(NAME App.PolicyInfoRejectsMalformedExitsNonZero COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)
+set_tests_properties(App.PolicyInfoRejectsMalformedExitsNonZero PROPERTIES WILL_FAIL TRUE)
+add_test(NAME App.LearnRejectsMissingDataset COMMAND mcsda learn ${CMAKE_CURRENT_BINARY_DIR}/no-such-dataset.dat)
+set_tests_properties(App.LearnRejectsMissingDataset PROPERTIES PASS_REGULAR_EXPRESSION "no-such-dataset.dat: byte 0: cannot read the file")
+add_test(NAME App.LearnRejectsMissingDatasetExitsNonZero COMMAND mcsda learn ${CMAKE_CURRENT_BINARY_DIR}/no-such-dataset.dat)
+set_tests_properties(App.LearnRejectsMissingDatasetExitsNonZero PROPERTIES WILL_FAIL TRUE)
+add_test(NAME App.LearnRejectsUnknownClassifier COMMAND mcsda learn data.dat --classifier svm)
+set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_EXPRESSION "bad option '--classifier svm'")
+
+# ---- mcsda train and mcsda evaluate (Docs/MCSDA.md, "The MCSDA trainer") ----
+# Killed (SIGKILL) or interrupted (Ctrl-C) mid-training and resumed: the same policy and dataset,
+# byte for byte, as an uninterrupted run.
+add_test(NAME App.TrainKilledAndResumedEqualsUninterrupted
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/trainKillResume.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/TrainKillResume)
+set_tests_properties(App.TrainKilledAndResumedEqualsUninterrupted PROPERTIES PASS_REGULAR_EXPRESSION "train kill and resume: all checks passed")
+add_test(NAME App.TrainRejectsMalformedParameters
+  COMMAND mcsda train --parameters ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/badParameters.cfg --work ${CMAKE_CURRENT_BINARY_DIR}/TrainBadParameters)
+set_tests_properties(App.TrainRejectsMalformedParameters PROPERTIES PASS_REGULAR_EXPRESSION "badParameters.cfg:4: unknown attribute 'horizn'")
+add_test(NAME App.TrainRejectsCorruptedCheckpoint
+  COMMAND mcsda train --work ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/corrupted --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.TrainRejectsCorruptedCheckpoint PROPERTIES PASS_REGULAR_EXPRESSION "corrupted/checkpoint.dat: byte [0-9]+: checksum mismatch")
+add_test(NAME App.TrainRejectsCorruptedCheckpointExitsNonZero
+  COMMAND mcsda train --work ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/corrupted --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.TrainRejectsCorruptedCheckpointExitsNonZero PROPERTIES WILL_FAIL TRUE)
+add_test(NAME App.EvaluateRejectsMalformedPolicy
+  COMMAND mcsda evaluate ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg --baseline ${CMAKE_SOURCE_DIR}/Config/Policies/mcsdaDefender.cfg --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.EvaluateRejectsMalformedPolicy PROPERTIES PASS_REGULAR_EXPRESSION "malformed.cfg:8: ")

@@ -104,7 +104,7 @@ namespace
         {
           const int number = team * 20 + i;
           robots += "      <Body ref=\"robot\" name=\"robot" + std::to_string(number) + "\"><Set name=\"TeamColor\" value=\"" +
-                    (team ? "#00f" : "#f00") + "\"/><Translation x=\"" + std::to_string(team ? i : -i) + "\" z=\"320mm\"/></Body>\n";
+            (team ? "#00f" : "#f00") + "\"/><Translation x=\"" + std::to_string(team ? i : -i) + "\" z=\"320mm\"/></Body>\n";
         }
       write(path, "<Simulation>\n"
                   "  <Include href=\"Includes/BigMesh.rsi2\"/>\n"
@@ -121,11 +121,10 @@ namespace
                   "  <Scene name=\"RoboCup\" controller=\"SimulatedNao\" stepLength=\"0.012\">\n"
                   "    <Light z=\"9m\"/>\n"
                   "    <Compound name=\"robots\">\n" +
-                      robots +
-                      "    </Compound>\n"
-                      "    <Compound name=\"balls\"><Body ref=\"ball\" name=\"ball\"><Translation z=\"1m\"/></Body></Compound>\n"
-                      "  </Scene>\n"
-                      "</Simulation>\n");
+          robots + "    </Compound>\n"
+                   "    <Compound name=\"balls\"><Body ref=\"ball\" name=\"ball\"><Translation z=\"1m\"/></Body></Compound>\n"
+                   "  </Scene>\n"
+                   "</Simulation>\n");
     }
 
     static void write(const fs::path& path, const std::string& text)

@@ -21,8 +21,9 @@ namespace
     "Plays N matches (seeds S, S+1, ...) of the learner team (first team, default scenario Default)\n"
     "against the expert team (second team, default DirectAttack); the learner's robots watch the\n"
     "expert's defender (OpponentDefenderObserver, with simulated perception noise) and every decision\n"
-    "period they recognise gives one demonstration. Writes the dataset (atomically) and prints the\n"
-    "recogniser's accuracy and confusion matrix against the simulator's ground truth.\n"
+    "period they recognise with confidence gives one demonstration. Writes the dataset (atomically) and\n"
+    "prints the recogniser's accuracy and confusion matrix against the simulator's ground truth, and its\n"
+    "coverage (demonstrations per period in which the expert was within a learner robot's obstacle range).\n"
     "  --matches N   default 20          --seed S     default 1\n"
     "  --duration S  playing time per match in seconds (default referee.cfg's, 1200)\n"
     "  --out FILE    default demonstrations.dat\n"
@@ -125,8 +126,10 @@ namespace
       }
       DefenderDataset::write(out, samples);
       std::printf("%zu demonstrations from %lld matches of %s against %s, written to %s\n", samples.size(), matches, setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), out.c_str());
-      std::printf("recogniser accuracy against ground truth: %.2f %% (%d of %d); %d of another robot than the expert\n\n", 100.0 * score.accuracy(), score.correct(), score.total(),
+      std::printf("recogniser accuracy against ground truth: %.2f %% (%d of %d); %d of another robot than the expert\n", 100.0 * score.accuracy(), score.correct(), score.total(),
         score.misidentified);
+      std::printf("coverage: %d demonstrations of %d periods of play with the expert within a learner robot's obstacle range (%.1f %%; %d periods of play)\n\n", score.total(),
+        score.periodsInRange, score.periodsInRange ? 100.0 * score.total() / score.periodsInRange : 0.0, score.periodsPlaying);
       std::printf("truth \\ recognised  %9s %9s %9s %9s %9s\n", "stand", "moveUp", "moveDown", "moveLeft", "moveRight");
       for(int a = 0; a < DefenderAction::numOfActions; ++a)
       {

@@ -4,7 +4,10 @@
 
 #include "DemonstrationCollector.h"
 #include "Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Global.h"
+#include <algorithm>
+#include <limits>
 
 int RecognitionScore::total() const
 {
@@ -29,6 +32,8 @@ void RecognitionScore::add(const RecognitionScore& other)
     for(std::size_t j = 0; j < confusion.size(); ++j)
       confusion[i][j] += other.confusion[i][j];
   misidentified += other.misidentified;
+  periodsPlaying += other.periodsPlaying;
+  periodsInRange += other.periodsInRange;
 }
 
 DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : learnerTeam(learnerTeam)
@@ -47,13 +52,19 @@ DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : 
   loadModuleParameters(parameters, "OpponentDefenderObserver", nullptr);
   standSpeed = parameters.standSpeed;
   actionMapping = parameters.actionMapping;
+  decisionPeriod = std::max(1, parameters.decisionPeriod);
+  obstacleRange = model.perception.oracle ? std::numeric_limits<float>::max() : model.perception.obstacleMaxDistance;
+}
+
+Vector2f DemonstrationCollector::truthVelocity(const std::vector<unsigned>& times, const std::vector<Vector2f>& worldPositions, int expertTeam)
+{
+  return OpponentDefenderObserver::fitVelocity(times, worldPositions).rotated(-SimModel::teamToWorld(expertTeam).rotation);
 }
 
 DefenderAction::Action DemonstrationCollector::truth(const std::vector<unsigned>& times, const std::vector<Vector2f>& worldPositions, int expertTeam, float standSpeed,
   const std::vector<DefenderAction::Action>& actionMapping)
 {
-  const Vector2f velocity = OpponentDefenderObserver::fitVelocity(times, worldPositions).rotated(-SimModel::teamToWorld(expertTeam).rotation);
-  const DefenderAction::Action observed = OpponentDefenderObserver::classify(velocity, standSpeed);
+  const DefenderAction::Action observed = OpponentDefenderObserver::classify(truthVelocity(times, worldPositions, expertTeam), standSpeed);
   return static_cast<std::size_t>(observed) < actionMapping.size() ? actionMapping[observed] : observed;
 }
 
@@ -64,6 +75,27 @@ void DemonstrationCollector::afterStep(const Match& match)
   const WorldState& state = match.state();
   expertTrack.emplace_back(state.time, state.robots[expert].pose.translation);
   const SimModel& model = match.model();
+  // Coverage: the periods of play in which some learner robot had the expert within obstacle range.
+  if(state.game.state == STATE_PLAYING)
+  {
+    const int period = static_cast<int>(state.time / static_cast<unsigned>(decisionPeriod));
+    if(period != currentPeriod)
+    {
+      currentPeriod = period;
+      currentInRange = false;
+      ++recognition.periodsPlaying;
+    }
+    const SimRobotState& expertState = state.robots[expert];
+    if(!currentInRange && expertState.phase != SimRobotState::offField)
+      for(int i = 0; i < state.robotCount; ++i)
+        if(model.robots[i].team == learnerTeam && state.robots[i].phase != SimRobotState::offField &&
+          (state.robots[i].pose.translation - expertState.pose.translation).norm() <= obstacleRange)
+        {
+          currentInRange = true;
+          ++recognition.periodsInRange;
+          break;
+        }
+  }
   // The demonstrations completed in this frame. Several robots apply the identification rule to
   // what each of them sees; the team's answer is the candidate nearest to the expert's own goal
   // (in the expert's frame, where the demonstrations are expressed), as the rule itself prefers.

@@ -5,8 +5,10 @@
  * team's defender during a match (the DefenderDemonstrations of their blackboards), and scores
  * the recogniser against the simulator's ground truth: the expert defender's true positions in
  * the same period, fitted and classified with the same heuristic and parameters. One
- * demonstration per period (the first robot that made one); its confusion matrix counts
- * truth (rows) against recognised (columns).
+ * demonstration per period (the candidate nearest to the expert's goal); its confusion matrix
+ * counts truth (rows) against recognised (columns). It also counts the periods in which the
+ * expert was within a learner robot's obstacle range, so that the recogniser's coverage
+ * (demonstrations per such period) is known next to its accuracy.
  */
 
 #pragma once
@@ -22,6 +24,8 @@ struct RecognitionScore
 {
   std::array<std::array<int, DefenderAction::numOfActions>, DefenderAction::numOfActions> confusion{}; /**< [truth][recognised] */
   int misidentified = 0; /**< Demonstrations of a robot other than the expert defender. */
+  int periodsPlaying = 0; /**< Decision periods (of the collector's clock) in PLAYING. */
+  int periodsInRange = 0; /**< Of these, the periods in which the expert was within a learner robot's obstacle range at some frame. */
 
   int total() const;
   int correct() const;
@@ -44,6 +48,9 @@ public:
   const std::vector<DefenderSample>& samples() const { return collected; }
   const RecognitionScore& score() const { return recognition; }
 
+  /** The expert's true velocity in its own frame (mm/s): the least-squares slope of its world positions in a period. */
+  static Vector2f truthVelocity(const std::vector<unsigned>& times, const std::vector<Vector2f>& worldPositions, int expertTeam);
+
   /** The action the ground truth gives for the expert's true positions (world frame) in a period. */
   static DefenderAction::Action truth(const std::vector<unsigned>& times, const std::vector<Vector2f>& worldPositions, int expertTeam, float standSpeed,
     const std::vector<DefenderAction::Action>& actionMapping);
@@ -56,6 +63,10 @@ private:
   std::vector<const DefenderDemonstrations*> observers; /**< The learner robots' demonstrations (in their blackboards). */
   std::vector<unsigned> counts; /**< Per observer: demonstrations seen so far. */
   std::map<unsigned, bool> periodsTaken; /**< Period start -> already collected. */
+  int decisionPeriod = 500;
+  float obstacleRange = 3500.f; /**< The range of the learner robots' ObstacleModel (mm); unlimited with the oracle. */
+  int currentPeriod = -1; /**< The collector's period (time / decisionPeriod) counted last. */
+  bool currentInRange = false;
   std::vector<std::pair<unsigned, Vector2f>> expertTrack; /**< Its true world positions at the behaviour frames. */
   std::vector<DefenderSample> collected;
   RecognitionScore recognition;

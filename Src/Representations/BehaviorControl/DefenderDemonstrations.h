@@ -21,6 +21,7 @@ STREAMABLE(DefenderDemonstration,
   (unsigned)(0) end, /**< When it ended (ms). */
   (Vector2f)(Vector2f::Zero()) velocity, /**< Its estimated velocity in the period (own field frame, mm/s). */
   (float)(0.f) distance, /**< The mean distance from the observing robot to it in the period (mm). */
+  (float)(0.f) identified, /**< The share of the observations used in which the identification rule itself pointed at it. */
 });
 
 STREAMABLE(DefenderDemonstrations,

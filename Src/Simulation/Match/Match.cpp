@@ -4,6 +4,7 @@
 
 #include "Match.h"
 #include "Simulation/Scene/SceneLoader.h"
+#include "Simulation/World/SimReferee.h"
 #include "Simulation/World/SimWorld.h"
 #include <chrono>
 
@@ -41,6 +42,8 @@ void Match::init()
         std::to_string(MAX_NUM_PLAYERS));
   stats = MatchStatistics(simModel);
   world = SimWorld::initialState(simModel, matchSetup.seed, matchSetup.kickOffTeam);
+  if(matchSetup.startPlaying)
+    SimReferee::startPlaying(simModel, world);
   communication = std::make_unique<SimulatedTeamCommunication>(simModel, streamSeed(matchSetup.seed, 1000));
   for(int i = 0; i < world.robotCount; ++i)
     robots.push_back(std::make_unique<SimulatedRobot>(simModel, i, matchSetup.configDirectory, matchSetup.scenarios[simModel.robots[i].team], streamSeed(matchSetup.seed, static_cast<std::uint64_t>(i))));

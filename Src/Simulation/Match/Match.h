@@ -30,6 +30,7 @@ struct MatchSetup
   int halfDuration = -1; /**< Playing time per half, ms; -1: referee.cfg's. */
   int kickOffTeam = 0; /**< The team that kicks off the first half. */
   int oracle = -1; /**< 0 or 1 overrides perception.cfg's oracle setting; -1 keeps it. */
+  bool startPlaying = false; /**< Begin in PLAYING at the first kick-off, robots placed by the referee (no INITIAL, READY, SET). */
 };
 
 class Match

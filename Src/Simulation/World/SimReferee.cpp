@@ -84,6 +84,19 @@ void SimReferee::start(const SimModel& model, WorldState& state, int kickOffTeam
   state.game.timeRemaining = model.referee.halfDuration;
 }
 
+void SimReferee::startPlaying(const SimModel& model, WorldState& state)
+{
+  for(int i = 0; i < state.robotCount; ++i)
+  {
+    state.robots[i] = SimRobotState();
+    state.robots[i].pose = placement(model, model.robots[i].team, model.robots[i].number);
+  }
+  resetBall(state);
+  state.game.state = STATE_PLAYING;
+  state.game.stateStart = state.time;
+  state.game.kickOffOpen = true;
+}
+
 int SimReferee::scoringTeam(const SimModel& model, const Vector2f& ball)
 {
   const FieldDimensions& f = model.field;

@@ -22,6 +22,12 @@ namespace SimReferee
   /** Puts the game into INITIAL of the first half, kick-off for kickOffTeam. */
   void start(const SimModel& model, WorldState& state, int kickOffTeam);
 
+  /**
+   * Skips INITIAL, READY and SET: the game is PLAYING at a kick-off of the current kicking team,
+   * every robot at the referee's placement for its number (training roll-ins start here).
+   */
+  void startPlaying(const SimModel& model, WorldState& state);
+
   /** Applies the rules after a physics step; state.time is the end of the step. */
   void step(const SimModel& model, WorldState& state, std::vector<SimEvent>* events);
 

@@ -1,12 +1,19 @@
 /**
  * @file OpponentDefenderObserverTest.cpp
  *
- * Tests of the recognition heuristic: the velocity fit and the classification into the five
- * actions; mirroring of the state.
+ * Tests of the recognition heuristic: the velocity fit (also on time-correlated noise) and the
+ * classification into the five actions, the class margin, mirroring of the state; the module on
+ * synthetic obstacles: a clear move is recognised, a period near a class border is rejected, an
+ * unstable identification gives nothing.
  */
 
+#include "../Behavior/BaselineTestSupport.h"
 #include "Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h"
+#include "Representations/Modeling/ObstacleModel.h"
+#include "Representations/MotionControl/OdometryData.h"
 #include <gtest/gtest.h>
+#include <cmath>
+#include <cstdint>
 
 TEST(OpponentDefenderObserverTest, ClassifiesByDominantAxisAndStandSpeed)
 {
@@ -53,4 +60,182 @@ TEST(OpponentDefenderObserverTest, DistanceToTheBallGoalLine)
   EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(5000.f, 0.f), ball, goal), 500.f) << "beyond the goal: to the end point";
   EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(-300.f, 400.f), ball, goal), 500.f) << "behind the ball";
   EXPECT_FLOAT_EQ(OpponentDefenderObserver::distanceToSegment(Vector2f(3.f, 4.f), ball, ball), 5.f);
+}
+
+TEST(OpponentDefenderObserverTest, ClassMarginIsTheDistanceToTheNearestBorder)
+{
+  EXPECT_FLOAT_EQ(OpponentDefenderObserver::classMargin(Vector2f(0.f, 20.f), 60.f), 40.f) << "inside the stand circle";
+  EXPECT_FLOAT_EQ(OpponentDefenderObserver::classMargin(Vector2f(80.f, 0.f), 60.f), 20.f) << "just outside it";
+  EXPECT_NEAR(OpponentDefenderObserver::classMargin(Vector2f(200.f, 100.f), 60.f), 100.f / std::sqrt(2.f), 1e-3f) << "from the 45-degree line";
+  EXPECT_NEAR(OpponentDefenderObserver::classMargin(Vector2f(-150.f, 150.f), 60.f), 0.f, 1e-3f) << "on the border";
+}
+
+namespace
+{
+  /** A deterministic standard normal draw (Box-Muller on a 64-bit LCG), the same on every platform. */
+  struct Normal
+  {
+    std::uint64_t state = 12345;
+    float uniform()
+    {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return (static_cast<float>(state >> 40) + 0.5f) / 16777216.f;
+    }
+    float operator()() { return std::sqrt(-2.f * std::log(uniform())) * std::cos(6.2831853f * uniform()); }
+  };
+}
+
+/**
+ * The obstacle error of the simulation (sigma 40 mm, time-correlated with 1 s): the fit over the
+ * period with 500 ms before and after it (the shipped window) estimates the period's velocity clearly better than a
+ * fit over the period alone, and the error stays well below the speeds that the margins assume.
+ */
+TEST(OpponentDefenderObserverTest, TheLongerWindowHalvesTheVelocityErrorOfCorrelatedNoise)
+{
+  Normal normal;
+  const float sigma = 40.f, tau = 1.f, dt = 1.f / 30.f;
+  const float a = std::exp(-dt / tau), b = sigma * std::sqrt(1.f - a * a);
+  double periodOnly = 0.0, window = 0.0;
+  const int trials = 400;
+  for(int trial = 0; trial < trials; ++trial)
+  {
+    Vector2f error(normal() * sigma, normal() * sigma);
+    const Vector2f velocity(150.f * std::cos(0.1f * trial), 150.f * std::sin(0.1f * trial)); // mm/s
+    std::vector<unsigned> allTimes, periodTimes;
+    std::vector<Vector2f> allPositions, periodPositions;
+    for(int i = 0; i <= 45; ++i) // 1.5 s: 500 ms before, the period, 500 ms after
+    {
+      const unsigned time = 10000u + static_cast<unsigned>(i * 1000 / 30);
+      error = error * a + Vector2f(normal(), normal()) * b;
+      const Vector2f position = velocity * (static_cast<float>(time) / 1000.f) + error;
+      allTimes.push_back(time);
+      allPositions.push_back(position);
+      if(i >= 15 && i <= 30)
+      {
+        periodTimes.push_back(time);
+        periodPositions.push_back(position);
+      }
+    }
+    periodOnly += (OpponentDefenderObserver::fitVelocity(periodTimes, periodPositions) - velocity).squaredNorm() / 2.0;
+    window += (OpponentDefenderObserver::fitVelocity(allTimes, allPositions) - velocity).squaredNorm() / 2.0;
+  }
+  const double periodOnlyRms = std::sqrt(periodOnly / trials), windowRms = std::sqrt(window / trials);
+  EXPECT_GT(periodOnlyRms, 60.0) << "half a second of this noise is not enough for the 60 mm/s stand threshold";
+  EXPECT_LT(windowRms, 0.6 * periodOnlyRms) << windowRms << " vs " << periodOnlyRms;
+  EXPECT_LT(windowRms, 45.0);
+}
+
+TEST(OpponentDefenderObserverTest, FitPositionIsTheLineAtTheTime)
+{
+  const std::vector<unsigned> times = {1000u, 1100u, 1200u};
+  const std::vector<Vector2f> positions = {Vector2f(0.f, 0.f), Vector2f(10.f, -20.f), Vector2f(20.f, -40.f)};
+  const Vector2f start = OpponentDefenderObserver::fitPosition(times, positions, 1000u);
+  EXPECT_NEAR(start.x(), 0.f, 1e-3f);
+  EXPECT_NEAR(start.y(), 0.f, 1e-3f);
+  const Vector2f later = OpponentDefenderObserver::fitPosition(times, positions, 1300u);
+  EXPECT_NEAR(later.x(), 30.f, 1e-3f);
+  EXPECT_NEAR(later.y(), -60.f, 1e-3f);
+}
+
+namespace
+{
+  /**
+   * A robot of the Default team at (2500, 0) facing the opponent goal, seeing the ball at
+   * (1000, 0), the opponent goalkeeper at its goal and the robots it is given; it collects the
+   * demonstrations its observer makes.
+   */
+  struct Watcher
+  {
+    BaselineRobot robot{4};
+    std::vector<DefenderDemonstration> made;
+    unsigned count = 0;
+
+    Watcher()
+    {
+      robot.setPose(Pose2f(0.f, 2500.f, 0.f));
+      static_cast<Pose2f&>(robot.robot.get<OdometryData>("OdometryData")) = Pose2f(0.f, 2500.f, 0.f);
+      robot.seeBall(Vector2f(1000.f, 0.f));
+    }
+
+    /** One frame in which the robot sees the opponents at these field positions (the goalkeeper is added). */
+    void see(const std::vector<Vector2f>& opponents)
+    {
+      ObstacleModel& model = robot.robot.get<ObstacleModel>("ObstacleModel");
+      model.obstacles.clear();
+      std::vector<Vector2f> all = opponents;
+      all.push_back(Vector2f(4300.f, 0.f));
+      for(const Vector2f& onField : all)
+      {
+        const Vector2f relative = onField - Vector2f(2500.f, 0.f);
+        model.obstacles.emplace_back(Matrix2f::Identity() * 1600.f, relative, relative, relative, Vector2f::Zero(), robot.time + 33, Obstacle::opponent);
+      }
+      robot.play();
+      const DefenderDemonstrations& demonstrations = robot.robot.get<DefenderDemonstrations>("DefenderDemonstrations");
+      if(demonstrations.count != count)
+      {
+        count = demonstrations.count;
+        made.push_back(demonstrations.latest);
+      }
+    }
+  };
+}
+
+TEST(OpponentDefenderObserverTest, RecognisesAClearMoveInTheOpponentsFrame)
+{
+  Watcher watcher;
+  Vector2f defender(3200.f, 400.f);
+  for(int frame = 0; frame < 150; ++frame) // 5 s at 200 mm/s towards -y (field)
+  {
+    defender.y() -= 200.f * 0.033f;
+    watcher.see({defender});
+  }
+  ASSERT_GE(watcher.made.size(), 6u);
+  for(const DefenderDemonstration& demonstration : watcher.made)
+  {
+    EXPECT_EQ(demonstration.action, DefenderAction::moveLeft) << "-y in our frame is +y in its own";
+    EXPECT_NEAR(demonstration.velocity.y(), 200.f, 5.f);
+    EXPECT_NEAR(demonstration.features.robot.x(), -3200.f, 5.f) << "its own frame";
+    EXPECT_EQ(demonstration.end - demonstration.start, 500u / 33u * 33u + 33u);
+  }
+}
+
+TEST(OpponentDefenderObserverTest, GatingRejectsPeriodsNearAClassBorder)
+{
+  // Along the 45-degree border, and just above the stand speed: no class is certain.
+  for(const Vector2f& velocity : {Vector2f(150.f, 148.f), Vector2f(65.f, 0.f)})
+  {
+    Watcher watcher;
+    Vector2f defender(3200.f, 0.f);
+    for(int frame = 0; frame < 150; ++frame)
+    {
+      defender -= velocity * 0.033f;
+      watcher.see({defender});
+    }
+    EXPECT_EQ(watcher.made.size(), 0u) << velocity.transpose();
+  }
+}
+
+TEST(OpponentDefenderObserverTest, AnUnstableIdentificationGivesNoDemonstrations)
+{
+  // Two opponents on the ball-goal line take turns being the nearer one to the goal every 300 ms:
+  // the identification never points at one of them for a whole fit window.
+  Watcher watcher;
+  for(int frame = 0; frame < 150; ++frame)
+  {
+    const float shift = (frame / 9) % 2 == 0 ? 40.f : -40.f;
+    watcher.see({Vector2f(3200.f + shift, 250.f), Vector2f(3200.f - shift, -250.f)});
+  }
+  EXPECT_EQ(watcher.made.size(), 0u);
+
+  // The same robots, the one at (3240, -250) always the nearer one: its periods count (it stands).
+  Watcher steady;
+  for(int frame = 0; frame < 150; ++frame)
+    steady.see({Vector2f(3160.f, 250.f), Vector2f(3240.f, -250.f)});
+  ASSERT_GE(steady.made.size(), 6u);
+  for(const DefenderDemonstration& demonstration : steady.made)
+  {
+    EXPECT_EQ(demonstration.action, DefenderAction::stand);
+    EXPECT_NEAR(demonstration.features.robot.x(), -3240.f, 1.f) << "the nearer one, in its own frame";
+    EXPECT_NEAR(demonstration.features.robot.y(), 250.f, 1.f);
+  }
 }

@@ -7,20 +7,29 @@
  *   in their own half, the one closest to the opponent goal centre is its goalkeeper if it is
  *   within keeperDistance of it; the defender is the closest of the others that stands within
  *   maxLineDistance of the line from the ball to that goal (where a defender guards). With
- *   requireGoalkeeper, only while the goalkeeper is seen as well (an observer that far forward
- *   sees the defender too). The rule is applied
- *   in every frame; when its answer jumps by more than trackingDistance, another robot fits it
- *   now, and the current period does not count. Unseen for lostTimeout, the defender is lost.
- * - Recognition: over each decision period the tracked positions, in the odometry frame (so that
- *   the observer's own localisation jitter does not enter), are fitted by a straight line (least
- *   squares); its slope, turned into the field frame, is the velocity. Turned into the opponent's own frame (a half
- *   turn), a speed below standSpeed is stand, otherwise the dominant axis gives moveUp (towards
- *   the goal it attacks) / moveDown, moveLeft / moveRight.
+ *   requireGoalkeeper, only while the goalkeeper is seen as well; not while a robot too far away
+ *   to be told apart (someRobot) would fit the rule better.
+ * - Tracking: an identified defender is followed from frame to frame in the odometry frame (so
+ *   that the observer's own localisation jitter does not enter) by nearest-neighbour association
+ *   with every obstacle that is not a teammate, also beyond the range in which robots are told
+ *   apart. The track ends when another obstacle is as close as the associated one
+ *   (ambiguous), when it is unseen for lostTimeout, or when the identification rule points
+ *   at another obstacle (then a new track starts there).
+ * - Recognition: the velocity of a decision period is the least-squares slope of the track's
+ *   positions over a window that extends windowMargin before and after the period (a longer
+ *   window averages the time-correlated obstacle error out; being centred on the period, it
+ *   gives the period's mean velocity also while the defender accelerates). Turned into the
+ *   opponent's own frame (a half turn), a speed below standSpeed is stand, otherwise the
+ *   dominant axis gives moveUp (towards the goal it attacks) / moveDown, moveLeft / moveRight.
+ * - Confidence: a period yields a demonstration only if the estimate is farther than a margin
+ *   from every class border (standMargin inside the stand circle, moveMargin outside it and
+ *   from the 45-degree borders), the same track covers the whole window with at least minSamples
+ *   observations, the identification rule itself pointed at it in at least the share
+ *   minIdentified of them (and never at another robot: that starts a new track), and the game
+ *   was PLAYING throughout the period.
  * - Mapping: the opponent's action is mapped to ours with actionMapping, its state (positions of
  *   itself and the ball, ball velocity, at the period's start) is expressed in its own frame when
  *   mirrorState is set: the paper's manual mapping, kept in the .cfg.
- * Only periods of the PLAYING state count; periods in which the defender was not tracked
- * throughout, or with fewer than minSamples observations, give no demonstration.
  *
  * @author mcsda
  */
@@ -57,9 +66,15 @@ MODULE(OpponentDefenderObserver,
     (float) keeperDistance, /**< An opponent this close to its goal centre is its goalkeeper (mm). */
     (bool) requireGoalkeeper, /**< Identify only while the goalkeeper is seen too (then the defender is in range as well). */
     (float) maxLineDistance, /**< The defender stands at most this far from the line between the ball and its goal (mm). */
-    (float) trackingDistance, /**< A larger jump of the identified defender between frames is another robot (mm). */
-    (int) lostTimeout, /**< After this long without seeing it, the defender is identified again (ms). */
-    (int) minSamples, /**< Observations needed in a period. */
+    (float) associationDistance, /**< The track follows the nearest non-teammate obstacle within this distance of its last position (mm). */
+    (float) ambiguityDistance, /**< Another obstacle closer than the associated one plus this makes the association ambiguous (mm). */
+    (int) lostTimeout, /**< After this long without an associated observation, the track ends (ms). */
+    (int) windowMargin, /**< The fit window extends this long before and after the period (ms). */
+    (int) minSamples, /**< Observations of the track needed in the fit window. */
+    (int) maxGap, /**< The track may start or end at most this long inside the window, or miss this long inside it (ms). */
+    (float) minIdentified, /**< The share of the window's observations in which the identification rule itself pointed at the track, needed. */
+    (float) standMargin, /**< Stand only if the estimated speed is below standSpeed minus this (mm/s). */
+    (float) moveMargin, /**< A move only if the estimate is this far beyond standSpeed and from the 45-degree borders (mm/s). */
     (int) ballSeenTimeout, /**< The own ball is used if seen this recently, else the team ball (ms). */
     (bool) mirrorState, /**< Express the opponent's state in its own frame. */
     (std::vector<DefenderAction::Action>) actionMapping, /**< For each action of the opponent (in its frame, by enum order), ours. */
@@ -75,27 +90,68 @@ public:
    */
   static DefenderAction::Action classify(const Vector2f& velocity, float standSpeed);
 
+  /**
+   * How far a velocity is from the border of its class (mm/s): for stand, standSpeed minus the
+   * speed; for a move, the smaller of the speed minus standSpeed and the distance from the
+   * nearer 45-degree line.
+   */
+  static float classMargin(const Vector2f& velocity, float standSpeed);
+
   /** The distance of a point from the segment a-b. */
   static float distanceToSegment(const Vector2f& point, const Vector2f& a, const Vector2f& b);
 
   /** The least-squares slope of positions over times (ms): a velocity in mm/s. */
   static Vector2f fitVelocity(const std::vector<unsigned>& times, const std::vector<Vector2f>& positions);
 
+  /** The least-squares line through positions over times (ms), evaluated at a time. */
+  static Vector2f fitPosition(const std::vector<unsigned>& times, const std::vector<Vector2f>& positions, unsigned time);
+
 private:
+  /** One observation of the tracked robot. */
+  struct Observation
+  {
+    unsigned time;
+    Vector2f inOdometry; /**< Its position in the odometry frame (mm). */
+    int track; /**< The number of the track it belongs to. */
+    bool identified; /**< The identification rule pointed at it in this frame. */
+  };
+
+  /** A decision period waiting for the end of its fit window. */
+  struct Period
+  {
+    unsigned start;
+    unsigned end;
+    bool playing; /**< PLAYING throughout. */
+    DefenderFeatures features; /**< Our-frame state at the start (the robot's position is filled in from the fit). */
+    float distance; /**< The mean distance of the observer to the track in the period (mm). */
+  };
+
   void update(DefenderDemonstrations& demonstrations) override;
 
-  /** The opponent defender's field position now, if it is seen (tracked or newly identified). */
-  bool findDefender(Vector2f& position, Vector2f& inOdometry);
+  /** The opponent defender by the identification rule, if the rule applies now (index into the obstacles). */
+  int identify() const;
 
-  void startPeriod();
+  /** Follows the track to this frame's obstacles; returns whether it was observed. */
+  bool track();
+
+  /** The demonstration of a period whose fit window has ended, if it is certain enough. */
+  bool recognise(const Period& period, DefenderDemonstration& demonstration) const;
+
+  DefenderFeatures ballFeatures() const;
+
+  void beginPeriod();
 
   bool tracking = false;
-  Vector2f lastPosition = Vector2f::Zero();
+  int trackNumber = 0;
+  Vector2f lastInOdometry = Vector2f::Zero();
+  Vector2f lastOnField = Vector2f::Zero();
   unsigned timeWhenLastSeen = 0;
+  std::vector<Observation> observations; /**< The last few seconds. */
+  std::vector<Period> pending;
   unsigned periodStart = 0;
-  bool periodValid = false;
-  DefenderFeatures startFeatures; /**< Our-frame state at the period's start. */
-  std::vector<unsigned> times;
-  std::vector<Vector2f> positions;
-  float distanceSum = 0.f; /**< Of the observations in the period. */
+  bool started = false;
+  bool periodPlaying = false;
+  DefenderFeatures startFeatures;
+  float distanceSum = 0.f; /**< Of the observations in the current period. */
+  int distanceCount = 0;
 };

@@ -1,0 +1,53 @@
+/**
+ * @file Learning/Classifiers/PolicyLearner.h
+ *
+ * Trains a classifier (OpenCV ml) on defender samples and exports the exportable ones (decision
+ * tree, random forest) to the plugin's DefenderPolicy.
+ */
+
+#pragma once
+
+#include "Learning/Dataset/DefenderDataset.h"
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include <cstdint>
+#include <string>
+#include <vector>
+
+enum class ClassifierKind
+{
+  decisionTree,
+  randomForest,
+  kNearest,
+  mlp,
+};
+
+/** The command line name of a kind: tree, forest, knn, mlp. */
+std::string classifierName(ClassifierKind kind);
+
+/** The kind of a command line name. Throws std::invalid_argument for an unknown name. */
+ClassifierKind classifierKind(const std::string& name);
+
+/** Whether a kind can be exported to a DefenderPolicy (trees and forests). */
+bool isExportable(ClassifierKind kind);
+
+struct PolicyLearnerSettings
+{
+  ClassifierKind kind = ClassifierKind::decisionTree; /**< See Docs/MCSDA.md, "Classifiers", for the evidence. */
+  int trees = 10; /**< Forest only. */
+  int maxDepth = 8;
+  int minSampleCount = 10; /**< A node with fewer samples is not split. */
+  int activeFeatures = 0; /**< Forest: features tried per split; 0: the square root of their number. */
+  int neighbours = 5; /**< k-NN only. */
+  int hiddenUnits = 32; /**< MLP only: the size of its one hidden layer. */
+  std::uint64_t seed = 1;
+};
+
+/**
+ * Trains the (exportable) classifier on the samples and exports it to the plugin's format.
+ * Deterministic for the same samples and settings. Throws std::invalid_argument for no samples or
+ * a non-exportable kind.
+ */
+DefenderPolicy learnDefenderPolicy(const std::vector<DefenderSample>& samples, const PolicyLearnerSettings& settings);
+
+/** Sets name (the kind, size and sample count) and iteration (the samples' latest) of a learned policy. */
+void nameLearnedPolicy(DefenderPolicy& policy, const std::vector<DefenderSample>& samples, const PolicyLearnerSettings& settings);

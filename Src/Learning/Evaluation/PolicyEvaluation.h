@@ -1,0 +1,51 @@
+/**
+ * @file Learning/Evaluation/PolicyEvaluation.h
+ *
+ * The paper's evaluation: matches of the learner team (its defender plays MCSDADefenderCard with
+ * a given policy) against the expert team, the same seeds for every policy, so that policies are
+ * compared match by match (paired). Per match: the defender's average normalised reward (Eq. 2,
+ * sampled every rewardSamplePeriod of play), its interceptions and the team's, goals scored and
+ * conceded.
+ */
+
+#pragma once
+
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "Simulation/Match/Match.h"
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+struct PolicyMatchResult
+{
+  std::uint64_t seed = 0;
+  double reward = 0.0; /**< The learner defender's average normalised reward. */
+  int defenderInterceptions = 0;
+  int teamInterceptions = 0;
+  int goalsScored = 0;
+  int goalsConceded = 0;
+};
+
+/** A mean with its 95 % confidence interval (Student's t). */
+struct MeanInterval
+{
+  double mean = 0.0;
+  double low = 0.0;
+  double high = 0.0;
+};
+
+namespace PolicyEvaluation
+{
+  /** Plays one match of setup (first team: the learner) with the learner defender's policy replaced. */
+  PolicyMatchResult play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy);
+
+  /** results[p][s]: policy p in the match of seeds[s], played on `threads` threads (results do not depend on it). */
+  std::vector<std::vector<PolicyMatchResult>> play(const MatchSetup& setup, const SimModel& model, const std::vector<DefenderPolicy>& policies, const std::vector<std::uint64_t>& seeds,
+    int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+
+  /** Mean and 95 % confidence interval of the values (the interval is the mean itself for fewer than 2). */
+  MeanInterval interval(const std::vector<double>& values);
+
+  /** The 0.975 quantile of Student's t distribution with the degrees of freedom. */
+  double studentT975(int degreesOfFreedom);
+}

@@ -1,0 +1,15 @@
+/**
+ * @file Learning/Training/LearnerPolicy.h
+ *
+ * Puts a policy into a robot of a match. DefenderPolicyProvider provides the policy it loaded
+ * once, in the robot's first frame; after that frame the trainer (or an evaluation) replaces the
+ * DefenderPolicy in the robot's blackboard, and the robot's DefenderActionProvider decides with it.
+ */
+
+#pragma once
+
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "Simulation/Match/Match.h"
+
+/** Plays the first step if none was played yet, then gives robot `robot` the policy. */
+void installPolicy(Match& match, int robot, const DefenderPolicy& policy);

@@ -1,0 +1,63 @@
+/**
+ * @file Learning/Training/MCSDATrainer.h
+ *
+ * Monte Carlo Search with Data Aggregation, Algorithm 1 of Riccio, Capobianco, Nardi (RoboCup
+ * 2016): the imitation policy is trained on the demonstrations (iteration 0); then each
+ * iteration i rolls in with the current policy (RollIn: T states), evaluates every feasible
+ * action in each state by K rollouts of horizon H (RolloutEvaluator), labels each state with the
+ * best action, aggregates the labels into the dataset and retrains the policy on all of it.
+ * Deterministic: every random number derives from (seed, iteration), so the state after an
+ * iteration is its checkpoint, and a resumed training continues exactly as an uninterrupted one.
+ */
+
+#pragma once
+
+#include "Learning/Classifiers/PolicyLearner.h"
+#include "MCSDAParameters.h"
+#include "RollIn.h"
+#include "RolloutEvaluator.h"
+#include "TrainerCheckpoint.h"
+#include <memory>
+
+class MCSDATrainer
+{
+public:
+  /** @param threads Rollouts run on this many threads (the result does not depend on it). */
+  MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads);
+
+  /** Iteration 0: the imitation policy learned from the demonstrations. Throws std::invalid_argument for none. */
+  void start(const std::vector<DefenderSample>& demonstrations);
+
+  /** Goes on from a checkpoint. Throws std::runtime_error if it was made with other parameters or seed. */
+  void resume(const TrainerCheckpoint& checkpoint);
+
+  /** One iteration of Algorithm 1. */
+  void iterate();
+
+  int iteration() const { return state.iteration; }
+  const DefenderPolicy& policy() const { return state.policy; }
+  const std::vector<DefenderSample>& dataset() const { return state.dataset; }
+  const TrainerCheckpoint& checkpoint() const { return state; }
+
+  /** Labelled states of the last iteration (with their action values). */
+  const std::vector<RolloutStart>& lastStates() const { return states; }
+  const std::vector<ActionValues>& lastValues() const { return values; }
+
+  /** The fingerprint of parameters and seed that checkpoints carry. */
+  static std::uint64_t fingerprint(const MCSDAParameters& parameters, std::uint64_t seed);
+
+  /** The classifier settings of the parameters. Throws std::invalid_argument for a classifier that is not exportable. */
+  static PolicyLearnerSettings learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed);
+
+private:
+  void retrain();
+
+  const SimModel& model;
+  MCSDAParameters parameters;
+  PolicyLearnerSettings learner;
+  RollIn rollIn;
+  RolloutEvaluator evaluator;
+  TrainerCheckpoint state;
+  std::vector<RolloutStart> states;
+  std::vector<ActionValues> values;
+};

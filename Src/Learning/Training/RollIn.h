@@ -1,0 +1,33 @@
+/**
+ * @file Learning/Training/RollIn.h
+ *
+ * The roll-in of one MCSDA iteration: a match of the learner team against the expert team,
+ * started at a kick-off in PLAYING (the initial state distribution: a random 0..maxWarmUp ms of
+ * play with the current policy first), in which the learner's defender plays with the current
+ * policy. Every decision it then makes in PLAYING, while on the field, is a state s_t: the true
+ * world for the rollouts and the features it perceived for the label; T of them.
+ */
+
+#pragma once
+
+#include "MCSDAParameters.h"
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "RolloutStart.h"
+#include "Simulation/World/SimModel.h"
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class RollIn
+{
+public:
+  RollIn(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters);
+
+  /** The states of iteration `iteration`'s roll-in (fewer than T if maxRollInTime runs out). */
+  std::vector<RolloutStart> play(const DefenderPolicy& policy, std::uint64_t seed, int iteration) const;
+
+private:
+  const SimModel& model;
+  std::string configDirectory;
+  const MCSDAParameters& parameters;
+};

@@ -1,0 +1,93 @@
+/**
+ * @file Learning/Training/RolloutEvaluator.cpp
+ */
+
+#include "RolloutEvaluator.h"
+#include "ActionFeasibility.h"
+#include "FullSimulatorRollout.h"
+#include "Simulation/Match/MatchSeries.h"
+#include "SimplifiedForwardModel.h"
+#include <cmath>
+
+RolloutEvaluator::RolloutEvaluator(const SimModel& model, const MCSDAParameters& parameters, int threads) : model(model), parameters(parameters), threads(threads) {}
+
+std::uint64_t RolloutEvaluator::streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d)
+{
+  // splitmix64 over the numbers in turn: nearby inputs give unrelated seeds.
+  std::uint64_t x = seed;
+  for(const std::uint64_t part : {a, b, c, d})
+  {
+    x ^= part + 0x9e3779b97f4a7c15ull + (x << 6) + (x >> 2);
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    x ^= x >> 31;
+  }
+  return x;
+}
+
+std::vector<DefenderAction::Action> RolloutEvaluator::actionsToEvaluate(const RolloutStart& state, std::uint64_t seed, int iteration, int index) const
+{
+  const Vector2f position = SimModel::teamToWorld(state.team).inverse() * state.world.robots[state.learner].pose.translation;
+  std::vector<DefenderAction::Action> actions;
+  FOREACH_ENUM(DefenderAction::Action, action)
+  if(isFeasible(action, position, model.field, parameters.feasibilityLookahead, parameters.fieldMargin))
+    actions.push_back(action);
+  if(parameters.actionSubsample > 0 && parameters.actionSubsample < static_cast<int>(actions.size()))
+  {
+    // A random subset, kept in enum order (partial Fisher-Yates shuffle).
+    SimRandom random(streamSeed(seed, 1, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)));
+    for(int i = 0; i < parameters.actionSubsample; ++i)
+      std::swap(actions[i], actions[i + static_cast<int>(random.next() % (actions.size() - i))]);
+    actions.resize(parameters.actionSubsample);
+    std::sort(actions.begin(), actions.end());
+  }
+  return actions;
+}
+
+std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration) const
+{
+  struct Task
+  {
+    int state;
+    DefenderAction::Action action;
+    int simulation;
+  };
+  std::vector<Task> tasks;
+  for(std::size_t s = 0; s < states.size(); ++s)
+    for(const DefenderAction::Action action : actionsToEvaluate(states[s], seed, iteration, static_cast<int>(s)))
+      for(int k = 0; k < parameters.simulations; ++k)
+        tasks.push_back({static_cast<int>(s), action, k});
+
+  const SimplifiedForwardModel simplified(model, parameters);
+  const FullSimulatorRollout full(model, parameters);
+  std::vector<float> returns(tasks.size(), 0.f);
+  MatchSeries::runInParallel(tasks.size(), threads, [&](std::size_t i) {
+    const Task& task = tasks[i];
+    // Common random numbers: simulation k of every action draws from the same stream.
+    SimRandom random(streamSeed(seed, 2, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(task.state), static_cast<std::uint64_t>(task.simulation)));
+    const RolloutStart& start = states[task.state];
+    returns[i] = parameters.backend == MCSDAParameters::fullSimulator ? full.rollout(start, task.action, policy, random) : simplified.rollout(start, task.action, policy, random);
+  });
+
+  std::vector<ActionValues> result(states.size());
+  for(ActionValues& values : result)
+    values.values.fill(std::numeric_limits<float>::quiet_NaN());
+  for(std::size_t i = 0; i < tasks.size(); ++i)
+  {
+    float& value = result[tasks[i].state].values[tasks[i].action];
+    value = (std::isnan(value) ? 0.f : value) + returns[i] / static_cast<float>(parameters.simulations);
+  }
+  for(ActionValues& values : result)
+  {
+    bool any = false;
+    FOREACH_ENUM(DefenderAction::Action, action)
+    if(!std::isnan(values.values[action]) && (!any || values.values[action] > values.bestValue))
+    {
+      any = true;
+      values.best = action;
+      values.bestValue = values.values[action];
+    }
+  }
+  return result;
+}

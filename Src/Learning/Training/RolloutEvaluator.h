@@ -1,0 +1,51 @@
+/**
+ * @file Learning/Training/RolloutEvaluator.h
+ *
+ * Algorithm 1's inner loop for the states of one roll-in: for each state the feasible actions
+ * (all of them, or actionSubsample drawn at random), each evaluated by K Monte Carlo rollouts of
+ * horizon H on the chosen back-end; V(s, a) is the mean summed reward, the label the argmax
+ * (ties to the earlier action). All rollouts of all states run in parallel; every rollout has
+ * its own random generator derived from (seed, iteration, state, simulation), so the result does
+ * not depend on the number of threads. Simulation k of each action uses the same generator
+ * (common random numbers): the actions are compared under the same ball noise and kicks, so
+ * that small differences between them are not drowned by noise they share.
+ */
+
+#pragma once
+
+#include "MCSDAParameters.h"
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "RolloutStart.h"
+#include "Simulation/World/SimModel.h"
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+struct ActionValues
+{
+  /** V(s, a) per action; NaN where the action was not evaluated. */
+  std::array<float, DefenderAction::numOfActions> values;
+  DefenderAction::Action best = DefenderAction::stand;
+  float bestValue = 0.f;
+};
+
+class RolloutEvaluator
+{
+public:
+  RolloutEvaluator(const SimModel& model, const MCSDAParameters& parameters, int threads);
+
+  /** Labels the states of iteration `iteration` with rollouts of `policy`. */
+  std::vector<ActionValues> evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration) const;
+
+  /** The actions evaluated in a state (feasible, sub-sampled). */
+  std::vector<DefenderAction::Action> actionsToEvaluate(const RolloutStart& state, std::uint64_t seed, int iteration, int index) const;
+
+  /** A seed for one stream of the training, different for every combination of the numbers. */
+  static std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0, std::uint64_t d = 0);
+
+private:
+  const SimModel& model;
+  const MCSDAParameters& parameters;
+  int threads;
+};

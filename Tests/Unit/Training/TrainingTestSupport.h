@@ -1,0 +1,73 @@
+/**
+ * @file TrainingTestSupport.h
+ *
+ * What the training tests share: the shipped model and parameters, constant policies and
+ * hand-made rollout starts.
+ */
+
+#pragma once
+
+#include "Learning/Training/MCSDAParameters.h"
+#include "Learning/Training/RolloutStart.h"
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "Simulation/Scene/SceneLoader.h"
+#include "Simulation/World/SimModel.h"
+#include "Simulation/World/SimWorld.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+#include "Tools/Streams/InStreams.h"
+#include <string>
+
+namespace TrainingTestSupport
+{
+  inline std::string configDirectory()
+  {
+    return std::string(MCSDA_SOURCE_DIR) + "/Config";
+  }
+
+  inline const SimModel& model()
+  {
+    static const SimModel shipped = SimModel::build(SceneLoader::load(configDirectory() + "/Scenes/Game5vs5.ros2"), configDirectory());
+    return shipped;
+  }
+
+  /** Config/Learning/mcsda.cfg. */
+  inline MCSDAParameters parameters()
+  {
+    MCSDAParameters result;
+    InMapFile stream(configDirectory() + "/Learning/mcsda.cfg");
+    stream >> result;
+    return result;
+  }
+
+  /** A policy of one leaf. */
+  inline DefenderPolicy constant(DefenderAction::Action action)
+  {
+    DefenderPolicyNode leaf;
+    leaf.action = action;
+    DefenderPolicyTree tree;
+    tree.nodes.push_back(leaf);
+    DefenderPolicy policy;
+    policy.trees.push_back(tree);
+    return policy;
+  }
+
+  /**
+   * A PLAYING world with the first team's defender (the learner) at `learner` and the ball at
+   * `ball` (world frame), every other robot far away at its start pose.
+   */
+  inline RolloutStart start(const Vector2f& learner, const Vector2f& ball, const Vector2f& ballVelocity = Vector2f::Zero(), int team = 0)
+  {
+    const SimModel& m = model();
+    RolloutStart result;
+    result.world = SimWorld::initialState(m, 7);
+    result.world.game.state = STATE_PLAYING;
+    result.learner = m.robotIndex(team, m.match.defenderNumber);
+    result.team = team;
+    for(int i = 0; i < result.world.robotCount; ++i)
+      result.world.robots[i].pose = Pose2f(0.f, -4000.f + 900.f * static_cast<float>(i), 3100.f); // along a sideline
+    result.world.robots[result.learner].pose = Pose2f(0.f, learner);
+    result.world.ball.position = ball;
+    result.world.ball.velocity = ballVelocity;
+    return result;
+  }
+}
