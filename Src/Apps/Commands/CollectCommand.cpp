@@ -128,6 +128,13 @@ namespace
       std::printf("%zu demonstrations from %lld matches of %s against %s, written to %s\n", samples.size(), matches, setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), out.c_str());
       std::printf("recogniser accuracy against ground truth: %.2f %% (%d of %d); %d of another robot than the expert\n", 100.0 * score.accuracy(), score.correct(), score.total(),
         score.misidentified);
+      if(score.misidentified)
+      {
+        std::printf("  of these, the robot truly nearest to the start position: a learner robot %d", score.misidentifiedAs[0]);
+        for(std::size_t n = 1; n < score.misidentifiedAs.size(); ++n)
+          std::printf(", expert #%zu %d", n, score.misidentifiedAs[n]);
+        std::printf("\n");
+      }
       std::printf("coverage: %d demonstrations of %d periods of play with the expert within a learner robot's obstacle range (%.1f %%; %d periods of play)\n\n", score.total(),
         score.periodsInRange, score.periodsInRange ? 100.0 * score.total() / score.periodsInRange : 0.0, score.periodsPlaying);
       std::printf("truth \\ recognised  %9s %9s %9s %9s %9s\n", "stand", "moveUp", "moveDown", "moveLeft", "moveRight");

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <unistd.h>
 
 namespace
 {
@@ -129,11 +130,12 @@ namespace
       for(long long s = 0; s < matches; ++s)
         seeds.push_back(static_cast<std::uint64_t>(seed + s));
       const auto start = std::chrono::steady_clock::now();
+      const bool terminal = isatty(STDERR_FILENO);
       const auto results = PolicyEvaluation::play(setup, model, policies, seeds, static_cast<int>(threads), [&](std::size_t done, std::size_t total) {
-        if(!quiet)
-          std::fprintf(stderr, "\rmatch %zu of %zu", done, total);
+        if(!quiet && (terminal || done % 20 == 0 || done == total))
+          std::fprintf(stderr, terminal ? "\rmatch %zu of %zu" : "match %zu of %zu\n", done, total);
       });
-      if(!quiet)
+      if(!quiet && terminal)
         std::fprintf(stderr, "\n");
 
       std::printf("%lld matches per policy (seeds %lld-%lld) of %s against %s; the defender's average normalised reward\n", matches, seed, seed + matches - 1, setup.scenarios[0].c_str(),

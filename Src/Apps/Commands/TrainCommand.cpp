@@ -34,7 +34,8 @@ namespace
     "steps with the current policy (the learner team against the expert team), evaluates every feasible\n"
     "action in each step by K rollouts of H steps, labels the step with the best action, aggregates\n"
     "and retrains. Parameters come from Config/Learning/mcsda.cfg; the options override them.\n"
-    "  --demonstrations FILE  from mcsda collect (default demonstrations.dat)\n"
+    "  --demonstrations FILE  from mcsda collect (default demonstrations.dat); the imitation set is\n"
+    "                    'demonstrations' of them (mcsda.cfg, default 2000), drawn with the seed\n"
     "  --work DIR        checkpoint.dat after every iteration, and at the end dataset.dat and\n"
     "                    policy.cfg (default mcsda-training); an existing checkpoint is resumed\n"
     "  --fresh           start again even if DIR has a checkpoint (it is replaced)\n"
@@ -170,11 +171,12 @@ namespace
         std::cerr << "mcsda train: no scenario '" << missing << "' in " << configDirectory << "/Scenarios\n";
         return CommandLine::badInput;
       }
-      if(mkdir(work.c_str(), 0777) != 0 && errno != EEXIST)
-      {
-        std::cerr << "mcsda train: cannot create the work folder " << work << "\n";
-        return 1;
-      }
+      for(const std::string& folder : {work, policies})
+        if(mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
+        {
+          std::cerr << "mcsda train: cannot create the folder " << folder << "\n";
+          return 1;
+        }
 
       const SimModel model = SimModel::build(SceneLoader::load(configDirectory + "/Scenes/Game5vs5.ros2"), configDirectory);
       std::unique_ptr<MCSDATrainer> created;
@@ -230,8 +232,9 @@ namespace
           return CommandLine::badInput;
         }
         trainer.start(samples);
-        TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
+        // The policy before the checkpoint: a checkpointed iteration's policy is always saved.
         savePolicy(trainer);
+        TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
       }
 
       interrupted = 0;
@@ -242,8 +245,8 @@ namespace
       while(trainer.iteration() < parameters.iterations && !interrupted)
       {
         trainer.iterate();
-        TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
         savePolicy(trainer);
+        TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
         const int done = trainer.iteration() - first, left = parameters.iterations - trainer.iteration();
         if(!quiet && (terminal || left == 0 || trainer.iteration() % 50 == 0))
         {
@@ -265,6 +268,8 @@ namespace
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("%d iterations (%d this run) in %.1f s; %zu samples; policy: %s\n", trainer.iteration(), trainer.iteration() - first, seconds, trainer.dataset().size(),
         trainer.policy().name.c_str());
+      const MCSDATrainer::Timings& timings = trainer.timings();
+      std::printf("time of this run's iterations: roll-in %.1f s, rollouts %.1f s, retraining %.1f s\n", timings.rollIn, timings.rollouts, timings.retraining);
       std::printf("wrote %s/policy.cfg, %s/dataset.dat", work.c_str(), work.c_str());
       for(const int iteration : save)
         if(iteration <= trainer.iteration())

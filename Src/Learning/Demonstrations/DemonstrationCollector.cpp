@@ -7,6 +7,7 @@
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Global.h"
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 int RecognitionScore::total() const
@@ -32,6 +33,8 @@ void RecognitionScore::add(const RecognitionScore& other)
     for(std::size_t j = 0; j < confusion.size(); ++j)
       confusion[i][j] += other.confusion[i][j];
   misidentified += other.misidentified;
+  for(std::size_t i = 0; i < misidentifiedAs.size(); ++i)
+    misidentifiedAs[i] += other.misidentifiedAs[i];
   periodsPlaying += other.periodsPlaying;
   periodsInRange += other.periodsInRange;
 }
@@ -74,6 +77,10 @@ void DemonstrationCollector::afterStep(const Match& match)
     return;
   const WorldState& state = match.state();
   expertTrack.emplace_back(state.time, state.robots[expert].pose.translation);
+  robotTrack.emplace_back(static_cast<std::size_t>(state.robotCount), Vector2f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  for(int i = 0; i < state.robotCount; ++i)
+    if(state.robots[i].phase != SimRobotState::offField)
+      robotTrack.back()[i] = state.robots[i].pose.translation;
   const SimModel& model = match.model();
   // Coverage: the periods of play in which some learner robot had the expert within obstacle range.
   if(state.game.state == STATE_PLAYING)
@@ -125,11 +132,13 @@ void DemonstrationCollector::afterStep(const Match& match)
   // Ground truth over the same period, from the expert's true positions.
   std::vector<unsigned> times;
   std::vector<Vector2f> positions;
-  for(const auto& [time, position] : expertTrack)
-    if(time + model.match.stepDuration >= demonstration.start && time <= demonstration.end + model.match.stepDuration)
+  std::size_t startFrame = expertTrack.size();
+  for(std::size_t k = 0; k < expertTrack.size(); ++k)
+    if(expertTrack[k].first + model.match.stepDuration >= demonstration.start && expertTrack[k].first <= demonstration.end + model.match.stepDuration)
     {
-      times.push_back(time);
-      positions.push_back(position);
+      startFrame = std::min(startFrame, k);
+      times.push_back(expertTrack[k].first);
+      positions.push_back(expertTrack[k].second);
     }
   const int expertTeam = 1 - learnerTeam;
   const DefenderAction::Action actual = truth(times, positions, expertTeam, standSpeed, actionMapping);
@@ -138,9 +147,30 @@ void DemonstrationCollector::afterStep(const Match& match)
   {
     const Vector2f trueStart = SimModel::teamToWorld(expertTeam).inverse() * positions.front();
     if((trueStart - demonstration.features.robot).norm() > 600.f)
+    {
       ++recognition.misidentified;
+      // Which robot it followed: the one truly nearest to its start position (scoring only).
+      const Vector2f startInWorld = SimModel::teamToWorld(expertTeam) * demonstration.features.robot;
+      int nearest = -1;
+      float nearestDistance = std::numeric_limits<float>::max();
+      const std::vector<Vector2f>& atStart = robotTrack[startFrame];
+      for(int i = 0; i < static_cast<int>(atStart.size()); ++i)
+      {
+        const float distance = (atStart[i] - startInWorld).norm();
+        if(std::isfinite(distance) && distance < nearestDistance)
+        {
+          nearestDistance = distance;
+          nearest = i;
+        }
+      }
+      if(nearest >= 0)
+        ++recognition.misidentifiedAs[model.robots[nearest].team == learnerTeam ? 0 : std::max(1, std::min(5, model.robots[nearest].number))];
+    }
   }
   // Keep only what a period can still need.
   while(expertTrack.size() > 200)
+  {
     expertTrack.erase(expertTrack.begin());
+    robotTrack.erase(robotTrack.begin());
+  }
 }

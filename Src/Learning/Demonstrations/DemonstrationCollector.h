@@ -24,6 +24,8 @@ struct RecognitionScore
 {
   std::array<std::array<int, DefenderAction::numOfActions>, DefenderAction::numOfActions> confusion{}; /**< [truth][recognised] */
   int misidentified = 0; /**< Demonstrations of a robot other than the expert defender. */
+  /** The misidentified demonstrations by the true robot nearest to their start position: [0] a learner robot, [n] the expert team's player n (1-5; the expert's own number when it was the nearest all the same). */
+  std::array<int, 6> misidentifiedAs{};
   int periodsPlaying = 0; /**< Decision periods (of the collector's clock) in PLAYING. */
   int periodsInRange = 0; /**< Of these, the periods in which the expert was within a learner robot's obstacle range at some frame. */
 
@@ -68,6 +70,7 @@ private:
   int currentPeriod = -1; /**< The collector's period (time / decisionPeriod) counted last. */
   bool currentInRange = false;
   std::vector<std::pair<unsigned, Vector2f>> expertTrack; /**< Its true world positions at the behaviour frames. */
+  std::vector<std::vector<Vector2f>> robotTrack; /**< All robots' true world positions at the same frames (robotTrack[k][robot]; off the field: NaN). */
   std::vector<DefenderSample> collected;
   RecognitionScore recognition;
 };

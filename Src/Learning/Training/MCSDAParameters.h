@@ -39,13 +39,14 @@ STREAMABLE(MCSDAParameters,
   }),
 
   (int)(500) iterations, /**< N */
+  (int)(2000) demonstrations, /**< The imitation set D_e: this many of the file's demonstrations, drawn with the seed (0: all). */
   (int)(8) simulations, /**< K: Monte Carlo simulations per action. */
   (int)(3) horizon, /**< H: rollout steps of one decision period each. */
   (int)(10) rollInSteps, /**< T: labelled states per iteration. */
   (int)(500) decisionPeriod, /**< The length of a step, ms (the defender's decision period). */
   (int)(0) actionSubsample, /**< Evaluate this many of the feasible actions, drawn at random (0: all). */
   (Backend)(simplified) backend,
-  (int)(20000) maxWarmUp, /**< Each roll-in starts after a random 0..maxWarmUp ms of play (the initial state distribution). */
+  (int)(120000) maxWarmUp, /**< Each roll-in starts after a random 0..maxWarmUp ms of play (the initial state distribution). */
   (int)(120000) maxRollInTime, /**< A roll-in that has not labelled T states after this much match time gives up, ms. */
   (std::string)("MCSDA") learnerScenario, /**< The learner team (its defender plays MCSDADefenderCard). */
   (std::string)("DirectAttack") opponentScenario, /**< The expert team. */

@@ -5,6 +5,9 @@
 #include "MCSDATrainer.h"
 #include "Simulation/Match/MatchLogCrc.h"
 #include "Tools/Streams/OutStreams.h"
+#include <algorithm>
+#include <chrono>
+#include <random>
 #include <stdexcept>
 
 MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads) : model(model), parameters(parameters), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
@@ -34,13 +37,33 @@ PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& param
   return settings;
 }
 
+std::vector<DefenderSample> MCSDATrainer::imitationSet(const std::vector<DefenderSample>& demonstrations, int count, std::uint64_t seed)
+{
+  if(count <= 0 || static_cast<std::size_t>(count) >= demonstrations.size())
+    return demonstrations;
+  // A partial Fisher-Yates draw with a portable generator (no std::uniform_int_distribution), kept in file order.
+  std::vector<std::size_t> indices(demonstrations.size());
+  for(std::size_t i = 0; i < indices.size(); ++i)
+    indices[i] = i;
+  std::mt19937_64 random(seed ^ 0x64656d6f6e737472ull);
+  for(std::size_t i = 0; i < static_cast<std::size_t>(count); ++i)
+    std::swap(indices[i], indices[i + static_cast<std::size_t>(random() % (indices.size() - i))]);
+  indices.resize(static_cast<std::size_t>(count));
+  std::sort(indices.begin(), indices.end());
+  std::vector<DefenderSample> chosen;
+  chosen.reserve(indices.size());
+  for(const std::size_t index : indices)
+    chosen.push_back(demonstrations[index]);
+  return chosen;
+}
+
 void MCSDATrainer::start(const std::vector<DefenderSample>& demonstrations)
 {
   if(demonstrations.empty())
     throw std::invalid_argument("no demonstrations to imitate");
   state.iteration = 0;
   state.meanValues.clear();
-  state.dataset = demonstrations;
+  state.dataset = imitationSet(demonstrations, parameters.demonstrations, state.seed);
   for(DefenderSample& sample : state.dataset)
   {
     sample.source = DefenderSample::demonstration;
@@ -59,8 +82,18 @@ void MCSDATrainer::resume(const TrainerCheckpoint& checkpoint)
 void MCSDATrainer::iterate()
 {
   const int iteration = state.iteration + 1;
-  states = rollIn.play(state.policy, state.seed, iteration);
+  const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<Match> match = nextMatchIteration == iteration ? nextMatch.get() : rollIn.prepare(state.seed, iteration);
+  // The next iteration's match does not depend on this iteration's policy: build it meanwhile.
+  nextMatch = std::async(std::launch::async, [this, seed = state.seed, iteration] { return rollIn.prepare(seed, iteration + 1); });
+  nextMatchIteration = iteration + 1;
+  states = rollIn.play(state.policy, state.seed, iteration, *match);
+  match.reset();
+  const auto rolledIn = std::chrono::steady_clock::now();
   values = evaluator.evaluate(states, state.policy, state.seed, iteration);
+  const auto evaluated = std::chrono::steady_clock::now();
+  timing.rollIn += std::chrono::duration<double>(rolledIn - start).count();
+  timing.rollouts += std::chrono::duration<double>(evaluated - rolledIn).count();
   float sum = 0.f;
   for(std::size_t i = 0; i < states.size(); ++i)
   {
@@ -75,6 +108,7 @@ void MCSDATrainer::iterate()
   state.meanValues.push_back(states.empty() ? 0.f : sum / static_cast<float>(states.size()));
   state.iteration = iteration;
   retrain();
+  timing.retraining += std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluated).count();
 }
 
 void MCSDATrainer::retrain()

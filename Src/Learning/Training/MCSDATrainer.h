@@ -17,6 +17,7 @@
 #include "RollIn.h"
 #include "RolloutEvaluator.h"
 #include "TrainerCheckpoint.h"
+#include <future>
 #include <memory>
 
 class MCSDATrainer
@@ -43,6 +44,18 @@ public:
   const std::vector<RolloutStart>& lastStates() const { return states; }
   const std::vector<ActionValues>& lastValues() const { return values; }
 
+  /** Where the time of the iterations so far went, seconds (wall clock). */
+  struct Timings
+  {
+    double rollIn = 0.0;
+    double rollouts = 0.0;
+    double retraining = 0.0;
+  };
+  const Timings& timings() const { return timing; }
+
+  /** The imitation set D_e: count of the demonstrations drawn with the seed, in file order (all if count <= 0 or there are not more). */
+  static std::vector<DefenderSample> imitationSet(const std::vector<DefenderSample>& demonstrations, int count, std::uint64_t seed);
+
   /** The fingerprint of parameters and seed that checkpoints carry. */
   static std::uint64_t fingerprint(const MCSDAParameters& parameters, std::uint64_t seed);
 
@@ -60,4 +73,7 @@ private:
   TrainerCheckpoint state;
   std::vector<RolloutStart> states;
   std::vector<ActionValues> values;
+  Timings timing;
+  std::future<std::unique_ptr<Match>> nextMatch; /**< The next iteration's roll-in match, being built. */
+  int nextMatchIteration = -1;
 };

@@ -12,20 +12,29 @@
 RollIn::RollIn(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters) : model(model), configDirectory(configDirectory), parameters(parameters)
 {}
 
-std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64_t seed, int iteration) const
+std::unique_ptr<Match> RollIn::prepare(std::uint64_t seed, int iteration) const
 {
-  constexpr int learnerTeam = 0;
-  const int learner = model.robotIndex(learnerTeam, model.match.defenderNumber);
-  if(learner < 0)
-    throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in the first team");
-
   MatchSetup setup;
   setup.configDirectory = configDirectory;
   setup.scenarios = {parameters.learnerScenario, parameters.opponentScenario};
   setup.seed = RolloutEvaluator::streamSeed(seed, 3, static_cast<std::uint64_t>(iteration));
   setup.kickOffTeam = iteration % 2;
   setup.startPlaying = true;
-  Match match(setup, model);
+  return std::make_unique<Match>(setup, model);
+}
+
+std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64_t seed, int iteration) const
+{
+  const std::unique_ptr<Match> match = prepare(seed, iteration);
+  return play(policy, seed, iteration, *match);
+}
+
+std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64_t seed, int iteration, Match& match) const
+{
+  constexpr int learnerTeam = 0;
+  const int learner = model.robotIndex(learnerTeam, model.match.defenderNumber);
+  if(learner < 0)
+    throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in the first team");
   installPolicy(match, learner, policy);
 
   SimRandom random(RolloutEvaluator::streamSeed(seed, 4, static_cast<std::uint64_t>(iteration)));

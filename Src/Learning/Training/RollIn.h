@@ -13,8 +13,10 @@
 #include "MCSDAParameters.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "RolloutStart.h"
+#include "Simulation/Match/Match.h"
 #include "Simulation/World/SimModel.h"
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,15 @@ public:
 
   /** The states of iteration `iteration`'s roll-in (fewer than T if maxRollInTime runs out). */
   std::vector<RolloutStart> play(const DefenderPolicy& policy, std::uint64_t seed, int iteration) const;
+
+  /** The same, in a match built beforehand by prepare() for this seed and iteration. */
+  std::vector<RolloutStart> play(const DefenderPolicy& policy, std::uint64_t seed, int iteration, Match& match) const;
+
+  /**
+   * Builds the match of an iteration's roll-in. It does not depend on the policy, so the
+   * trainer builds the next iteration's match on another thread while this one plays.
+   */
+  std::unique_ptr<Match> prepare(std::uint64_t seed, int iteration) const;
 
 private:
   const SimModel& model;

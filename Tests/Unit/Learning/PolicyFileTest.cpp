@@ -126,9 +126,19 @@ TEST(PolicyFileTest, MalformedOrInvalidFilesGiveFileAndLine)
   EXPECT_NE(message.find("malformed.cfg:"), std::string::npos) << message;
 }
 
-TEST(PolicyFileTest, TheShippedPolicyReads)
+TEST(PolicyFileTest, TheShippedPoliciesRead)
 {
   const DefenderPolicy policy = PolicyFile::read(std::string(MCSDA_SOURCE_DIR) + "/Config/Policies/mcsdaDefender.cfg");
   EXPECT_EQ(policy.check(), "");
   EXPECT_FALSE(policy.trees.empty());
+  // The trained ones beside it: imitation and the saved MCSDA iterations, each naming its iteration.
+  const std::vector<std::pair<std::string, int>> trained = {
+    {"mcsdaImitation.cfg", 0}, {"mcsdaIteration100.cfg", 100}, {"mcsdaIteration200.cfg", 200}, {"mcsdaIteration300.cfg", 300}, {"mcsdaIteration400.cfg", 400}, {"mcsdaIteration500.cfg", 500}};
+  for(const auto& [file, iteration] : trained)
+  {
+    const DefenderPolicy learned = PolicyFile::read(std::string(MCSDA_SOURCE_DIR) + "/Config/Policies/" + file);
+    EXPECT_EQ(learned.check(), "") << file;
+    EXPECT_EQ(learned.iteration, iteration) << file;
+    EXPECT_FALSE(learned.trees.empty()) << file;
+  }
 }

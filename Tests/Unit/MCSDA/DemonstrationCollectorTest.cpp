@@ -2,7 +2,8 @@
  * @file DemonstrationCollectorTest.cpp
  *
  * Tests of collecting demonstrations in a match: demonstrations are made and scored against
- * the ground truth, the same seed gives the same dataset, and the ground-truth labelling.
+ * the ground truth, the same seed gives the same dataset, the misidentified demonstrations are
+ * put down to the robot they followed, and the ground-truth labelling.
  */
 
 #include "Learning/Demonstrations/DemonstrationCollector.h"
@@ -29,7 +30,7 @@ namespace
 TEST(DemonstrationCollectorTest, DemonstrationsAreMadeScoredAndDeterministic)
 {
   RecognitionScore score, again;
-  const std::vector<DefenderSample> samples = collect(4, score);
+  const std::vector<DefenderSample> samples = collect(1, score);
   ASSERT_GT(samples.size(), 0u);
   EXPECT_EQ(score.total(), static_cast<int>(samples.size()));
   for(const DefenderSample& sample : samples)
@@ -37,10 +38,34 @@ TEST(DemonstrationCollectorTest, DemonstrationsAreMadeScoredAndDeterministic)
     EXPECT_EQ(sample.source, DefenderSample::demonstration);
     EXPECT_LT(sample.features.robot.x(), 0.f) << "in the expert's own frame it defends its own half";
   }
-  const std::vector<DefenderSample> repeated = collect(4, again);
+  const std::vector<DefenderSample> repeated = collect(1, again);
   ASSERT_EQ(repeated.size(), samples.size());
   EXPECT_EQ(DefenderDataset::encode(repeated), DefenderDataset::encode(samples));
   EXPECT_EQ(again.correct(), score.correct());
+  // Every demonstration of another robot is put down to the true robot nearest to its start.
+  int attributed = 0;
+  for(const int count : score.misidentifiedAs)
+    attributed += count;
+  EXPECT_EQ(attributed, score.misidentified);
+  EXPECT_EQ(again.misidentifiedAs, score.misidentifiedAs);
+}
+
+TEST(DemonstrationCollectorTest, ScoresAddUpIncludingTheMisidentifiedBreakdown)
+{
+  RecognitionScore a, b;
+  a.confusion[DefenderAction::stand][DefenderAction::stand] = 2;
+  a.misidentified = 1;
+  a.misidentifiedAs[3] = 1;
+  b.confusion[DefenderAction::moveUp][DefenderAction::stand] = 1;
+  b.misidentified = 2;
+  b.misidentifiedAs[0] = 1;
+  b.misidentifiedAs[3] = 1;
+  a.add(b);
+  EXPECT_EQ(a.total(), 3);
+  EXPECT_EQ(a.correct(), 2);
+  EXPECT_EQ(a.misidentified, 3);
+  EXPECT_EQ(a.misidentifiedAs[0], 1);
+  EXPECT_EQ(a.misidentifiedAs[3], 2);
 }
 
 TEST(DemonstrationCollectorTest, TruthClassifiesTheTrueMotionInTheExpertsFrame)

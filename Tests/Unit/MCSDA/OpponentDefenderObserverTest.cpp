@@ -3,8 +3,9 @@
  *
  * Tests of the recognition heuristic: the velocity fit (also on time-correlated noise) and the
  * classification into the five actions, the class margin, mirroring of the state; the module on
- * synthetic obstacles: a clear move is recognised, a period near a class border is rejected, an
- * unstable identification gives nothing.
+ * synthetic obstacles: a clear move is recognised, a period near a class border is rejected, the
+ * identification rule (band, line, goalkeeper gap, robots told apart through team messages), and
+ * a momentary pick of another robot does not take over the track.
  */
 
 #include "../Behavior/BaselineTestSupport.h"
@@ -157,18 +158,23 @@ namespace
       robot.seeBall(Vector2f(1000.f, 0.f));
     }
 
-    /** One frame in which the robot sees the opponents at these field positions (the goalkeeper is added). */
-    void see(const std::vector<Vector2f>& opponents)
+    /**
+     * One frame in which the robot sees the opponents at these field positions (the goalkeeper is
+     * added), as obstacles of this type (someRobot: too far away to be told apart).
+     */
+    void see(const std::vector<Vector2f>& opponents, Obstacle::Type type = Obstacle::opponent)
     {
       ObstacleModel& model = robot.robot.get<ObstacleModel>("ObstacleModel");
       model.obstacles.clear();
       std::vector<Vector2f> all = opponents;
       all.push_back(Vector2f(4300.f, 0.f));
-      for(const Vector2f& onField : all)
+      for(std::size_t i = 0; i < all.size(); ++i)
       {
-        const Vector2f relative = onField - Vector2f(2500.f, 0.f);
-        model.obstacles.emplace_back(Matrix2f::Identity() * 1600.f, relative, relative, relative, Vector2f::Zero(), robot.time + 33, Obstacle::opponent);
+        const Vector2f relative = all[i] - Vector2f(2500.f, 0.f);
+        model.obstacles.emplace_back(Matrix2f::Identity() * 1600.f, relative, relative, relative, Vector2f::Zero(), robot.time + 33, i + 1 < all.size() ? type : Obstacle::opponent);
       }
+      for(Teammate& teammate : robot.teamData().teammates)
+        teammate.timeWhenLastPacketReceived = robot.time + 33; // its messages keep coming
       robot.play();
       const DefenderDemonstrations& demonstrations = robot.robot.get<DefenderDemonstrations>("DefenderDemonstrations");
       if(demonstrations.count != count)
@@ -215,27 +221,77 @@ TEST(OpponentDefenderObserverTest, GatingRejectsPeriodsNearAClassBorder)
   }
 }
 
-TEST(OpponentDefenderObserverTest, AnUnstableIdentificationGivesNoDemonstrations)
+TEST(OpponentDefenderObserverTest, TwoRobotsOnTheLineAboutAsNearToTheGoalGiveNoDemonstrations)
 {
-  // Two opponents on the ball-goal line take turns being the nearer one to the goal every 300 ms:
-  // the identification never points at one of them for a whole fit window.
+  // Two opponents near the ball-goal line, 1300 mm from the goal: which one is the defender?
   Watcher watcher;
   for(int frame = 0; frame < 150; ++frame)
-  {
-    const float shift = (frame / 9) % 2 == 0 ? 40.f : -40.f;
-    watcher.see({Vector2f(3200.f + shift, 250.f), Vector2f(3200.f - shift, -250.f)});
-  }
+    watcher.see({Vector2f(3200.f, 250.f), Vector2f(3240.f, -250.f)});
   EXPECT_EQ(watcher.made.size(), 0u);
 
-  // The same robots, the one at (3240, -250) always the nearer one: its periods count (it stands).
-  Watcher steady;
+  // The other one farther out (a supporter), clearly: the periods of the nearer one count (it stands).
+  Watcher clear;
   for(int frame = 0; frame < 150; ++frame)
-    steady.see({Vector2f(3160.f, 250.f), Vector2f(3240.f, -250.f)});
-  ASSERT_GE(steady.made.size(), 6u);
-  for(const DefenderDemonstration& demonstration : steady.made)
+    clear.see({Vector2f(2200.f, 250.f), Vector2f(3240.f, -250.f)});
+  ASSERT_GE(clear.made.size(), 6u);
+  for(const DefenderDemonstration& demonstration : clear.made)
   {
     EXPECT_EQ(demonstration.action, DefenderAction::stand);
     EXPECT_NEAR(demonstration.features.robot.x(), -3240.f, 1.f) << "the nearer one, in its own frame";
     EXPECT_NEAR(demonstration.features.robot.y(), 250.f, 1.f);
+  }
+}
+
+TEST(OpponentDefenderObserverTest, ARobotOffTheLineOrBesideTheGoalkeeperIsNotTheDefender)
+{
+  Watcher offTheLine; // 600 mm beside the line from the ball to the goal
+  Watcher besideKeeper; // 500 mm in front of the goalkeeper: it may be the goalkeeper that came out
+  Watcher onTheLine;
+  for(int frame = 0; frame < 150; ++frame)
+  {
+    offTheLine.see({Vector2f(3200.f, 600.f)});
+    besideKeeper.see({Vector2f(3800.f, 0.f)});
+    onTheLine.see({Vector2f(3200.f, 300.f)});
+  }
+  EXPECT_EQ(offTheLine.made.size(), 0u);
+  EXPECT_EQ(besideKeeper.made.size(), 0u);
+  EXPECT_GE(onTheLine.made.size(), 6u);
+}
+
+TEST(OpponentDefenderObserverTest, ARobotTooFarToBeToldApartIsAnOpponentUnlessATeammateSaysItIsThere)
+{
+  // Seen as someRobot: with no teammate's message placing anybody there, it counts as an opponent.
+  Watcher unknown;
+  for(int frame = 0; frame < 150; ++frame)
+    unknown.see({Vector2f(3200.f, 300.f)}, Obstacle::someRobot);
+  EXPECT_GE(unknown.made.size(), 6u);
+  // A teammate reports being 200 mm from there: it is that teammate, and nobody is the defender.
+  Watcher teammateThere;
+  teammateThere.robot.addTeammate(3, Pose2f(0.f, 3300.f, 450.f));
+  for(int frame = 0; frame < 150; ++frame)
+    teammateThere.see({Vector2f(3200.f, 300.f)}, Obstacle::someRobot);
+  EXPECT_EQ(teammateThere.made.size(), 0u);
+}
+
+TEST(OpponentDefenderObserverTest, AMomentaryPickOfAnotherRobotDoesNotTakeOverTheTrack)
+{
+  // The defender stands on the line for 3 s; then for 0.66 s another opponent stands on the line
+  // clearly nearer to the goal (the rule points at it), then it leaves. The defender's track keeps
+  // its evidence: every demonstration is of the defender, also of the periods in between.
+  Watcher watcher;
+  const Vector2f defender(2600.f, 0.f);
+  for(int frame = 0; frame < 90; ++frame)
+    watcher.see({defender});
+  const std::size_t before = watcher.made.size();
+  ASSERT_GE(before, 2u);
+  for(int frame = 0; frame < 20; ++frame)
+    watcher.see({defender, Vector2f(3650.f, 0.f)});
+  for(int frame = 0; frame < 60; ++frame)
+    watcher.see({defender});
+  ASSERT_GE(watcher.made.size(), before + 4u) << "the periods with the other robot in sight count too";
+  for(const DefenderDemonstration& demonstration : watcher.made)
+  {
+    EXPECT_NEAR(demonstration.features.robot.x(), -2600.f, 1.f) << "always the defender";
+    EXPECT_EQ(demonstration.action, DefenderAction::stand);
   }
 }

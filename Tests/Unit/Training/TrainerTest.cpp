@@ -219,3 +219,26 @@ TEST(TrainerCheckpointTest, RoundTripAndByteOffsetErrors)
     EXPECT_EQ(entry.path().filename().string().find("mcsdaCheckpointTest.dat.tmp"), std::string::npos) << "written atomically: no temporary file left";
   std::remove(file.c_str());
 }
+
+TEST(MCSDATrainerTest, TheImitationSetIsADeterministicDrawInFileOrder)
+{
+  std::vector<DefenderSample> demonstrations(50);
+  for(std::size_t i = 0; i < demonstrations.size(); ++i)
+    demonstrations[i].iteration = static_cast<unsigned>(i); // marks the file position
+  const std::vector<DefenderSample> drawn = MCSDATrainer::imitationSet(demonstrations, 20, 7);
+  ASSERT_EQ(drawn.size(), 20u);
+  for(std::size_t i = 1; i < drawn.size(); ++i)
+    EXPECT_LT(drawn[i - 1].iteration, drawn[i].iteration) << "distinct, in file order";
+  const std::vector<DefenderSample> again = MCSDATrainer::imitationSet(demonstrations, 20, 7);
+  const std::vector<DefenderSample> otherSeed = MCSDATrainer::imitationSet(demonstrations, 20, 8);
+  bool sameAgain = true, sameOther = true;
+  for(std::size_t i = 0; i < drawn.size(); ++i)
+  {
+    sameAgain = sameAgain && again[i].iteration == drawn[i].iteration;
+    sameOther = sameOther && otherSeed[i].iteration == drawn[i].iteration;
+  }
+  EXPECT_TRUE(sameAgain);
+  EXPECT_FALSE(sameOther) << "another seed draws another set";
+  EXPECT_EQ(MCSDATrainer::imitationSet(demonstrations, 0, 7).size(), 50u) << "0: all";
+  EXPECT_EQ(MCSDATrainer::imitationSet(demonstrations, 80, 7).size(), 50u) << "not more than there are";
+}

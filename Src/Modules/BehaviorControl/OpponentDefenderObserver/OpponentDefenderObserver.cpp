@@ -81,93 +81,154 @@ float OpponentDefenderObserver::distanceToSegment(const Vector2f& point, const V
   return (a + ab * t - point).norm();
 }
 
+bool OpponentDefenderObserver::nearTeammate(const Vector2f& onField) const
+{
+  for(const Teammate& teammate : theTeamData.teammates)
+    if(!teammate.isPenalized && static_cast<int>(theFrameInfo.time - teammate.timeWhenLastPacketReceived) <= teammateTimeout &&
+      (teammate.getEstimatedPosition(theFrameInfo.time) - onField).norm() < teammateDistance)
+      return true;
+  return false;
+}
+
 int OpponentDefenderObserver::identify() const
 {
-  std::vector<int> opponents;
+  // The robots in the opponent half that may be opponents: those told opponents, and those too far away to be told apart.
+  struct Candidate
+  {
+    int index;
+    Vector2f onField;
+    float toGoal;
+    bool known;
+  };
+  const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
+  std::vector<Candidate> candidates;
   for(std::size_t i = 0; i < theObstacleModel.obstacles.size(); ++i)
   {
     const Obstacle& obstacle = theObstacleModel.obstacles[i];
-    if((obstacle.type == Obstacle::opponent || obstacle.type == Obstacle::fallenOpponent) &&
-      (theRobotPose * obstacle.center).x() > theFieldDimensions.xPosHalfWayLine)
-      opponents.push_back(static_cast<int>(i));
+    bool known = obstacle.type == Obstacle::opponent || obstacle.type == Obstacle::fallenOpponent;
+    if(!known && obstacle.type != Obstacle::someRobot && obstacle.type != Obstacle::fallenSomeRobot)
+      continue;
+    const Vector2f onField = theRobotPose * obstacle.center;
+    if(!known)
+    {
+      // A robot too far away to be told apart is a teammate if one says it is there, else an opponent.
+      if(nearTeammate(onField))
+        continue;
+      known = resolveWithTeamData;
+    }
+    if(onField.x() > theFieldDimensions.xPosHalfWayLine)
+      candidates.push_back({static_cast<int>(i), onField, (onField - goal).norm(), known});
   }
-  if(opponents.empty())
+  if(candidates.empty())
     return -1;
-  // The opponent nearest to its goal is the goalkeeper if it is close to it; the defender is the nearest of the others.
-  const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
-  const auto onField = [&](int i) { return Vector2f(theRobotPose * theObstacleModel.obstacles[i].center); };
-  std::sort(opponents.begin(), opponents.end(), [&](int a, int b) { return (onField(a) - goal).squaredNorm() < (onField(b) - goal).squaredNorm(); });
-  const bool keeperSeen = (onField(opponents.front()) - goal).norm() < keeperDistance;
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.toGoal < b.toGoal; });
+  // The robot nearest to the goal is the goalkeeper if it is an opponent close to it, and clearly nearer than the next one.
+  const bool keeperSeen = candidates.front().known && candidates.front().toGoal < keeperDistance;
   if(requireGoalkeeper && !keeperSeen)
     return -1; // without the goalkeeper in sight, the nearest robot may be anybody
-  // The defender guards the line from the ball to its goal: the nearest other opponent close to it.
+  const std::size_t first = keeperSeen ? 1 : 0;
+  if(keeperSeen && candidates.size() > first && candidates[first].toGoal < candidates.front().toGoal + keeperGap)
+    return -1; // the goalkeeper has come out: which of the two is it?
+  // The defender guards the line from the ball to its goal: the robot nearest to the goal in the band around that line,
+  // on the line itself, and clearly nearer than every other robot in the band (a supporter or the striker).
   const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
   const Vector2f ball = ownBall ? theFieldBall.positionOnField : theFieldBall.teamPositionOnField;
-  for(std::size_t k = keeperSeen ? 1 : 0; k < opponents.size(); ++k)
-    if(distanceToSegment(onField(opponents[k]), ball, goal) < maxLineDistance)
+  const Candidate* defender = nullptr;
+  for(std::size_t k = first; k < candidates.size(); ++k)
+  {
+    const Candidate& candidate = candidates[k];
+    if(distanceToSegment(candidate.onField, ball, goal) >= bandDistance)
+      continue;
+    if(defender)
     {
-      // A robot too far away to be told apart that fits the rule better may be the defender.
-      const float candidate = (onField(opponents[k]) - goal).norm();
-      for(const Obstacle& obstacle : theObstacleModel.obstacles)
-        if(obstacle.type == Obstacle::someRobot || obstacle.type == Obstacle::fallenSomeRobot)
-        {
-          const Vector2f other = theRobotPose * obstacle.center;
-          const float toGoal = (other - goal).norm();
-          if(toGoal < candidate && toGoal >= keeperDistance && distanceToSegment(other, ball, goal) < maxLineDistance)
-            return -1;
-        }
-      return opponents[k];
+      if(candidate.toGoal < defender->toGoal + goalGap)
+        return -1;
+      break;
     }
-  return -1;
+    defender = &candidate;
+  }
+  if(!defender || !defender->known || distanceToSegment(defender->onField, ball, goal) >= maxLineDistance)
+    return -1;
+  return defender->index;
 }
 
 bool OpponentDefenderObserver::track()
 {
   const int identified = identify();
-  if(tracking && static_cast<int>(theFrameInfo.time - timeWhenLastSeen) > lostTimeout)
-    tracking = false;
-  int associated = -1;
-  if(tracking)
+  // Every obstacle that is not a teammate is followed (nearest neighbour in the odometry frame);
+  // a track ends when it is lost or its association is ambiguous.
+  tracks.erase(std::remove_if(tracks.begin(), tracks.end(), [&](const Track& t) { return static_cast<int>(theFrameInfo.time - t.lastSeen) > lostTimeout; }), tracks.end());
+  const float dt = lastTrackUpdate ? static_cast<float>(theFrameInfo.time - lastTrackUpdate) / 1000.f : 0.f;
+  lastTrackUpdate = theFrameInfo.time;
+  const float decay = evidenceTimeConstant > 0.f ? std::exp(-dt / evidenceTimeConstant) : 0.f;
+  std::vector<int> candidates;
+  std::vector<Vector2f> inOdometry;
+  for(std::size_t i = 0; i < theObstacleModel.obstacles.size(); ++i)
   {
-    // The nearest obstacle that is not a teammate, unless another one is about as near.
+    const Obstacle& obstacle = theObstacleModel.obstacles[i];
+    if(obstacle.type == Obstacle::teammate || obstacle.type == Obstacle::fallenTeammate || obstacle.type == Obstacle::goalpost)
+      continue;
+    candidates.push_back(static_cast<int>(i));
+    inOdometry.push_back(theOdometryData * obstacle.center);
+  }
+  std::vector<bool> taken(candidates.size(), false);
+  std::vector<Track> kept;
+  for(Track& t : tracks)
+  {
+    t.obstacle = -1;
+    t.evidence *= decay;
     float best = std::numeric_limits<float>::max(), second = best;
-    for(std::size_t i = 0; i < theObstacleModel.obstacles.size(); ++i)
+    int bestIndex = -1;
+    for(std::size_t k = 0; k < candidates.size(); ++k)
     {
-      const Obstacle& obstacle = theObstacleModel.obstacles[i];
-      if(obstacle.type == Obstacle::teammate || obstacle.type == Obstacle::fallenTeammate || obstacle.type == Obstacle::goalpost)
-        continue;
-      const float distance = (Vector2f(theOdometryData * obstacle.center) - lastInOdometry).norm();
+      const float distance = (inOdometry[k] - t.inOdometry).norm();
       if(distance < best)
       {
         second = best;
         best = distance;
-        associated = static_cast<int>(i);
+        bestIndex = static_cast<int>(k);
       }
       else if(distance < second)
         second = distance;
     }
-    if(best > associationDistance)
-      associated = -1;
-    else if(second < best + ambiguityDistance)
+    if(bestIndex >= 0 && best <= associationDistance)
     {
-      associated = -1;
-      tracking = false; // two robots close together: which one is it now?
+      if(second < best + ambiguityDistance || taken[bestIndex])
+        continue; // two robots close together: which one is it now?
+      taken[bestIndex] = true;
+      t.obstacle = candidates[bestIndex];
+      t.inOdometry = inOdometry[bestIndex];
+      t.onField = theRobotPose * theObstacleModel.obstacles[t.obstacle].center;
+      t.lastSeen = theFrameInfo.time;
     }
+    kept.push_back(t);
   }
-  if(identified >= 0 && identified != associated)
-  {
-    // Newly identified, or the rule points at another robot than the track: a new track starts there.
-    tracking = true;
-    ++trackNumber;
-    associated = identified;
-  }
-  if(associated < 0)
+  tracks.swap(kept);
+  for(std::size_t k = 0; k < candidates.size(); ++k)
+    if(!taken[k])
+      tracks.push_back({++trackNumber, inOdometry[k], Vector2f(theRobotPose * theObstacleModel.obstacles[candidates[k]].center), theFrameInfo.time, 0.f, candidates[k]});
+  // Evidence: the time the identification rule pointed at a track, less the time it pointed at another one, forgotten slowly.
+  if(identified >= 0)
+    for(Track& t : tracks)
+      t.evidence = t.obstacle == identified ? t.evidence + std::max(dt, 0.001f) : std::max(0.f, t.evidence - contraryEvidenceWeight * dt);
+  // The defender is the track with clearly the most evidence.
+  const Track* best = nullptr;
+  float secondEvidence = 0.f;
+  for(const Track& t : tracks)
+    if(!best || t.evidence > best->evidence)
+    {
+      if(best)
+        secondEvidence = std::max(secondEvidence, best->evidence);
+      best = &t;
+    }
+    else
+      secondEvidence = std::max(secondEvidence, t.evidence);
+  tracking = best && best->evidence >= minEvidence && best->evidence >= evidenceDominance * secondEvidence;
+  if(!tracking || best->obstacle < 0)
     return false;
-  const Obstacle& obstacle = theObstacleModel.obstacles[associated];
-  lastInOdometry = theOdometryData * obstacle.center;
-  lastOnField = theRobotPose * obstacle.center;
-  timeWhenLastSeen = theFrameInfo.time;
-  observations.push_back({theFrameInfo.time, lastInOdometry, trackNumber, associated == identified});
+  lastInOdometry = best->inOdometry;
+  lastOnField = best->onField;
+  observations.push_back({theFrameInfo.time, lastInOdometry, best->number, best->obstacle == identified});
   return true;
 }
 

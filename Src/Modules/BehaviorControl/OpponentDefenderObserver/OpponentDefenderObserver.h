@@ -3,18 +3,25 @@
  *
  * Watches the opponent team's defender and turns what it does into demonstrations for MCSDA's
  * imitation step. Heuristic (documented in Docs/MCSDA.md):
- * - Identification: among the opponents in the ObstacleModel (field positions through RobotPose)
- *   in their own half, the one closest to the opponent goal centre is its goalkeeper if it is
- *   within keeperDistance of it; the defender is the closest of the others that stands within
- *   maxLineDistance of the line from the ball to that goal (where a defender guards). With
- *   requireGoalkeeper, only while the goalkeeper is seen as well; not while a robot too far away
- *   to be told apart (someRobot) would fit the rule better.
- * - Tracking: an identified defender is followed from frame to frame in the odometry frame (so
- *   that the observer's own localisation jitter does not enter) by nearest-neighbour association
- *   with every obstacle that is not a teammate, also beyond the range in which robots are told
- *   apart. The track ends when another obstacle is as close as the associated one
- *   (ambiguous), when it is unseen for lostTimeout, or when the identification rule points
- *   at another obstacle (then a new track starts there).
+ * - Identification: the candidates are the robots in the opponent half of the ObstacleModel (field
+ *   positions through RobotPose) told opponents, and, with resolveWithTeamData, those too far away
+ *   to be told apart (someRobot) unless a teammate's message (TeamData) places it within
+ *   teammateDistance. The candidate closest to the opponent goal centre is its goalkeeper if it
+ *   is an opponent within keeperDistance (with requireGoalkeeper, nothing is identified without
+ *   it); the next one must be keeperGap farther out, or the goalkeeper may have come out. The
+ *   defender guards the line from the ball to its goal: of the other candidates within
+ *   bandDistance of that line (the defender, supporters waiting between the ball and the goal,
+ *   the striker at the ball), it is the one nearest to the goal, if it is a told opponent within
+ *   maxLineDistance of the line and every other one in the band is goalGap farther from the goal.
+ * - Tracking and evidence: every obstacle that is not a teammate is followed from frame to frame
+ *   in the odometry frame (so that the observer's own localisation jitter does not enter) by
+ *   nearest-neighbour association, also beyond the range in which robots are told apart; a track
+ *   ends when another obstacle is about as close (ambiguous) or when it is unseen for lostTimeout.
+ *   Each track accumulates evidence, the time the identification rule pointed at it less
+ *   contraryEvidenceWeight times the time it pointed at another robot, which decays with
+ *   evidenceTimeConstant; the defender is the track with at least minEvidence that has
+ *   evidenceDominance times the evidence of every other track (a robot that the rule points at
+ *   for a moment, while the defender walks to its new position, does not take over).
  * - Recognition: the velocity of a decision period is the least-squares slope of the track's
  *   positions over a window that extends windowMargin before and after the period (a longer
  *   window averages the time-correlated obstacle error out; being centred on the period, it
@@ -23,10 +30,9 @@
  *   dominant axis gives moveUp (towards the goal it attacks) / moveDown, moveLeft / moveRight.
  * - Confidence: a period yields a demonstration only if the estimate is farther than a margin
  *   from every class border (standMargin inside the stand circle, moveMargin outside it and
- *   from the 45-degree borders), the same track covers the whole window with at least minSamples
- *   observations, the identification rule itself pointed at it in at least the share
- *   minIdentified of them (and never at another robot: that starts a new track), and the game
- *   was PLAYING throughout the period.
+ *   from the 45-degree borders), the same track is the defender's throughout the window with at
+ *   least minSamples observations, the identification rule itself pointed at it in at least the
+ *   share minIdentified of the observations, and the game was PLAYING throughout the period.
  * - Mapping: the opponent's action is mapped to ours with actionMapping, its state (positions of
  *   itself and the ball, ball velocity, at the period's start) is expressed in its own frame when
  *   mirrorState is set: the paper's manual mapping, kept in the .cfg.
@@ -39,6 +45,7 @@
 #include "Representations/BehaviorControl/DefenderDemonstrations.h"
 #include "Representations/BehaviorControl/FieldBall.h"
 #include "Representations/Communication/GameInfo.h"
+#include "Representations/Communication/TeamData.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Modeling/BallModel.h"
@@ -58,6 +65,7 @@ MODULE(OpponentDefenderObserver,
   REQUIRES(ObstacleModel),
   REQUIRES(OdometryData),
   REQUIRES(RobotPose),
+  REQUIRES(TeamData),
   PROVIDES(DefenderDemonstrations),
   LOADS_PARAMETERS(
   {,
@@ -65,9 +73,19 @@ MODULE(OpponentDefenderObserver,
     (float) standSpeed, /**< Slower than this (mm/s) is stand. */
     (float) keeperDistance, /**< An opponent this close to its goal centre is its goalkeeper (mm). */
     (bool) requireGoalkeeper, /**< Identify only while the goalkeeper is seen too (then the defender is in range as well). */
+    (bool) resolveWithTeamData, /**< A robot too far away to be told apart is an opponent unless a teammate's message places it there. */
+    (float) teammateDistance, /**< A robot this close to a teammate's communicated position is that teammate (mm). */
+    (int) teammateTimeout, /**< Teammates' messages count this long (ms). */
+    (float) keeperGap, /**< The next robot must be this much farther from the goal centre than the goalkeeper (mm). */
     (float) maxLineDistance, /**< The defender stands at most this far from the line between the ball and its goal (mm). */
+    (float) bandDistance, /**< The robots this close to that line compete for being the defender (mm). */
+    (float) goalGap, /**< The defender is this much nearer to the goal centre than every other robot in the band (mm). */
     (float) associationDistance, /**< The track follows the nearest non-teammate obstacle within this distance of its last position (mm). */
     (float) ambiguityDistance, /**< Another obstacle closer than the associated one plus this makes the association ambiguous (mm). */
+    (float) evidenceTimeConstant, /**< The evidence of a track (the time the rule pointed at it) decays with this time constant (s). */
+    (float) contraryEvidenceWeight, /**< A track loses this much evidence per second in which the rule points at another robot. */
+    (float) minEvidence, /**< The defender's track needs this much evidence (s). */
+    (float) evidenceDominance, /**< And this many times the evidence of every other track. */
     (int) lostTimeout, /**< After this long without an associated observation, the track ends (ms). */
     (int) windowMargin, /**< The fit window extends this long before and after the period (ms). */
     (int) minSamples, /**< Observations of the track needed in the fit window. */
@@ -134,6 +152,9 @@ private:
   /** Follows the track to this frame's obstacles; returns whether it was observed. */
   bool track();
 
+  /** Whether a teammate's message places it near this field position. */
+  bool nearTeammate(const Vector2f& onField) const;
+
   /** The demonstration of a period whose fit window has ended, if it is certain enough. */
   bool recognise(const Period& period, DefenderDemonstration& demonstration) const;
 
@@ -141,11 +162,22 @@ private:
 
   void beginPeriod();
 
-  bool tracking = false;
-  int trackNumber = 0;
+  /** A robot followed in the odometry frame. */
+  struct Track
+  {
+    int number;
+    Vector2f inOdometry;
+    Vector2f onField;
+    unsigned lastSeen;
+    float evidence; /**< The decayed time the identification rule pointed at it (s). */
+    int obstacle; /**< Its obstacle in this frame, -1 if none. */
+  };
+  std::vector<Track> tracks; /**< All robots in sight that are not teammates. */
+  unsigned lastTrackUpdate = 0;
+  bool tracking = false; /**< A track is the defender's by its evidence. */
+  int trackNumber = 0; /**< The number of the newest track. */
   Vector2f lastInOdometry = Vector2f::Zero();
   Vector2f lastOnField = Vector2f::Zero();
-  unsigned timeWhenLastSeen = 0;
   std::vector<Observation> observations; /**< The last few seconds. */
   std::vector<Period> pending;
   unsigned periodStart = 0;
