@@ -2,7 +2,8 @@
 # Three rings, each its own target (see Docs/Architecture.md):
 #   mcsda_plugin  ring 1, files a team copies into its B-Human 2021 tree (C++17, host API + Eigen only)
 #   mcsda_host    ring 2, our implementation of the B-Human 2021 API plus baseline behaviour
-#   mcsda_tools   ring 3, everything around it (simulation, learning, rendering, command line)
+#   mcsda_tools   ring 3, everything around it (simulation, learning, command line)
+#   mcsda_rendering  ring 3 too: off-screen rendering and replays, and the commands that use them
 cmake_minimum_required(VERSION 3.25)
 project(mcsda VERSION 0.1 LANGUAGES CXX)
 
@@ -30,6 +31,19 @@ find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
 add_library(mcsda_opencv INTERFACE)
 target_include_directories(mcsda_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(mcsda_opencv INTERFACE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY})
+# Rendering (ring 3): OSMesa for the off-screen GL context, OpenCV imgproc (overlays), imgcodecs
+# (PNG textures and stills) and videoio (H.264 through FFmpeg). No highgui, and no libGL or
+# libOpenGL: linked before libOSMesa they turn every GL call into a no-op; all GL functions are
+# loaded through OSMesaGetProcAddress (Src/Rendering/GLFunctions).
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_library(OPENCV_IMGPROC_LIBRARY opencv_imgproc REQUIRED)
+find_library(OPENCV_IMGCODECS_LIBRARY opencv_imgcodecs REQUIRED)
+find_library(OPENCV_VIDEOIO_LIBRARY opencv_videoio REQUIRED)
+add_library(mcsda_rendering_libraries INTERFACE)
+target_include_directories(mcsda_rendering_libraries SYSTEM INTERFACE ${OSMESA_INCLUDE_DIR})
+target_link_libraries(mcsda_rendering_libraries INTERFACE ${OSMESA_LIBRARY} ${OPENCV_VIDEOIO_LIBRARY}
+  ${OPENCV_IMGCODECS_LIBRARY} ${OPENCV_IMGPROC_LIBRARY} ${OPENCV_CORE_LIBRARY})
 
 # The B-Human 2021 API as seen by every ring: include root Src/, Eigen, and the forced
 # include of the precompiled header, exactly as B-Human's own build does it.
@@ -76,18 +90,26 @@ add_custom_target(mcsda_plugin_include_check ALL
   VERBATIM)
 add_dependencies(mcsda_plugin mcsda_plugin_include_check)
 
-# Ring 3: tools.
+# Ring 3: tools. Rendering (OSMesa, OpenCV videoio and imgcodecs: some 250 shared libraries, 0.4 s
+# to load) is a library of its own, with the two commands that use it, so that the test binary
+# of everything else starts in milliseconds.
 file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/Src/Simulation/*.cpp
   ${CMAKE_SOURCE_DIR}/Src/Learning/*.cpp
-  ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp
   ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/*.cpp)
+set(MCSDA_RENDERING_COMMANDS ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/MatchCommand.cpp ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/RenderCommand.cpp)
+list(REMOVE_ITEM MCSDA_TOOLS_SOURCES ${MCSDA_RENDERING_COMMANDS})
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
 target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
+file(GLOB_RECURSE MCSDA_RENDERING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp)
+add_library(mcsda_rendering OBJECT ${MCSDA_RENDERING_SOURCES} ${MCSDA_RENDERING_COMMANDS})
+target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
+target_compile_definitions(mcsda_rendering PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+
 add_executable(mcsda ${CMAKE_SOURCE_DIR}/Src/Apps/mcsda/Main.cpp)
-target_link_libraries(mcsda PRIVATE mcsda_tools mcsda_host mcsda_plugin)
+target_link_libraries(mcsda PRIVATE mcsda_rendering mcsda_tools mcsda_host mcsda_plugin)
 
 if(MCSDA_BUILD_TESTS)
   enable_testing()

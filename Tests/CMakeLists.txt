@@ -6,11 +6,20 @@ include(GoogleTest)
 file(GLOB_RECURSE MCSDA_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/Unit/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Integration/*.cpp)
+file(GLOB_RECURSE MCSDA_RENDERING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Unit/Rendering/*.cpp)
+list(REMOVE_ITEM MCSDA_TEST_SOURCES ${MCSDA_RENDERING_TEST_SOURCES})
 add_executable(mcsda_tests ${MCSDA_TEST_SOURCES})
 target_link_libraries(mcsda_tests PRIVATE mcsda_tools mcsda_host mcsda_plugin GTest::gtest GTest::gtest_main)
 target_include_directories(mcsda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mcsda_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 gtest_discover_tests(mcsda_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The rendering tests: a binary of their own, since the rendering libraries take 0.4 s to load.
+add_executable(mcsda_rendering_tests ${MCSDA_RENDERING_TEST_SOURCES})
+target_link_libraries(mcsda_rendering_tests PRIVATE mcsda_rendering mcsda_tools mcsda_host mcsda_plugin GTest::gtest GTest::gtest_main)
+target_include_directories(mcsda_rendering_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mcsda_rendering_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+gtest_discover_tests(mcsda_rendering_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 add_subdirectory(Benchmarks)
 
 # The compatibility fixture: a card, a module and a representation written only against the
@@ -106,6 +115,9 @@ set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_E
 add_test(NAME App.TrainKilledAndResumedEqualsUninterrupted
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/trainKillResume.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/TrainKillResume)
 set_tests_properties(App.TrainKilledAndResumedEqualsUninterrupted PROPERTIES PASS_REGULAR_EXPRESSION "train kill and resume: all checks passed")
+add_test(NAME App.RenderReplayDecodesAndRejectsBadInput
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/renderReplay.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/RenderReplay)
+set_tests_properties(App.RenderReplayDecodesAndRejectsBadInput PROPERTIES PASS_REGULAR_EXPRESSION "render replay: all checks passed")
 add_test(NAME App.TrainRejectsMalformedParameters
   COMMAND mcsda train --parameters ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/badParameters.cfg --work ${CMAKE_CURRENT_BINARY_DIR}/TrainBadParameters)
 set_tests_properties(App.TrainRejectsMalformedParameters PROPERTIES PASS_REGULAR_EXPRESSION "badParameters.cfg:4: unknown attribute 'horizn'")

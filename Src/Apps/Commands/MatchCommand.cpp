@@ -6,6 +6,9 @@
 
 #include "CommandLine.h"
 #include "Platform/File.h"
+#include "Rendering/ReplayRenderer.h"
+#include "Rendering/VideoEncoder.h"
+#include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/Match/Match.h"
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
@@ -22,7 +25,9 @@ namespace
 {
   const char* const usage =
     "Usage: mcsda match [--scene FILE] [--seed N] [--duration S] [--home SCENARIO] [--away SCENARIO]\n"
-    "                   [--log FILE] [--json FILE] [--config DIR] [--oracle] [--quiet]\n"
+    "                   [--log FILE] [--json FILE] [--video FILE [--camera C] [--video-size WxH]]\n"
+    "                   [--config DIR]\n"
+    "                   [--oracle] [--quiet]\n"
     "                   [--matches N [--threads T]]\n\n"
     "Runs a whole game headless (two halves, referee, both teams' behaviour and simulated\n"
     "perception) and prints the summary table: score, shots, possession, touches and\n"
@@ -35,6 +40,10 @@ namespace
     "  --away SCENARIO    the second team's scenario (default Default)\n"
     "  --log FILE         write the match log (written as FILE.part, renamed when complete)\n"
     "  --json FILE        write the statistics as JSON (atomically)\n"
+    "  --video FILE       render the match while it is played into an H.264 MP4 replay (as\n"
+    "                     mcsda render does, one video frame per behaviour frame)\n"
+    "  --camera C         its camera: broadcast (default), top or a robot's scene name\n"
+    "  --video-size WxH   default 1280x720 (even numbers)\n"
     "  --config DIR       configuration folder (default ./Config, else the source tree's)\n"
     "  --oracle           ground-truth perception for every robot\n"
     "  --quiet            no progress line on stderr\n"
@@ -71,7 +80,8 @@ namespace
       return 0;
     }
     MatchSetup setup;
-    std::string config, logFile, jsonFile;
+    std::string config, logFile, jsonFile, videoFile, camera = "broadcast";
+    long long videoWidth = 1280, videoHeight = 720;
     bool quiet = false;
     long long duration = -1, matches = 1, threads = 2;
     for(std::size_t i = 0; i < arguments.size(); ++i)
@@ -87,7 +97,7 @@ namespace
         setup.oracle = 1;
         continue;
       }
-      static const char* const withValue[] = {"--scene", "--seed", "--duration", "--matches", "--threads", "--home", "--away", "--log", "--json", "--config"};
+      static const char* const withValue[] = {"--scene", "--seed", "--duration", "--matches", "--threads", "--home", "--away", "--log", "--json", "--video", "--camera", "--video-size", "--config"};
       if(std::find(std::begin(withValue), std::end(withValue), option) == std::end(withValue))
       {
         std::cerr << "mcsda match: unknown option '" << option << "' (see mcsda match --help)\n";
@@ -118,6 +128,14 @@ namespace
         logFile = value;
       else if(option == "--json" && !value.empty())
         jsonFile = value;
+      else if(option == "--video" && !value.empty())
+        videoFile = value;
+      else if(option == "--camera" && !value.empty())
+        camera = value;
+      else if(option == "--video-size" && value.find('x') != std::string::npos && CommandLine::parseInteger(value.substr(0, value.find('x')), videoWidth) &&
+        CommandLine::parseInteger(value.substr(value.find('x') + 1), videoHeight) && videoWidth >= 16 && videoHeight >= 16 && videoWidth <= 8192 &&
+        videoHeight <= 8192 && videoWidth % 2 == 0 && videoHeight % 2 == 0)
+        ;
       else if(option == "--config" && !value.empty())
         config = value;
       else
@@ -137,9 +155,9 @@ namespace
       std::cerr << "mcsda match: no scenario '" << missing << "' in " << setup.configDirectory << "/Scenarios\n";
       return CommandLine::badInput;
     }
-    if(matches > 1 && (!logFile.empty() || !jsonFile.empty()))
+    if(matches > 1 && (!logFile.empty() || !jsonFile.empty() || !videoFile.empty()))
     {
-      std::cerr << "mcsda match: --log and --json are for a single match, not with --matches\n";
+      std::cerr << "mcsda match: --log, --json and --video are for a single match, not with --matches\n";
       return CommandLine::badInput;
     }
     return CommandLine::runLoading("mcsda match", [&]() -> int {
@@ -170,6 +188,27 @@ namespace
           commandLine += " " + argument;
         recorder = std::make_unique<MatchRecorder>(logFile, match, commandLine);
       }
+      // The replay: each behaviour frame, as the log records it, rendered and queued for the encoder.
+      MatchLogHeader videoHeader;
+      std::unique_ptr<ReplayRenderer> renderer;
+      std::unique_ptr<VideoEncoder> encoder;
+      if(!videoFile.empty())
+      {
+        videoHeader = MatchRecorder::header(match, "mcsda match --video");
+        const SceneModel scene = SceneLoader::load(setup.scene);
+        if(!ReplayRenderer::knownCamera(RenderScene::build(scene), camera))
+        {
+          std::cerr << "mcsda match: unknown camera '" << camera << "' (broadcast, top, or a robot of the scene with a Camera, e.g. robot1)\n";
+          return CommandLine::badInput;
+        }
+        ReplayRenderer::Options options;
+        options.camera = camera;
+        options.width = static_cast<int>(videoWidth);
+        options.height = static_cast<int>(videoHeight);
+        renderer = std::make_unique<ReplayRenderer>(scene, match.model().field, videoHeader, options);
+        encoder = std::make_unique<VideoEncoder>(videoFile, match.model().match.behaviorRate, options.width, options.height);
+        encoder->push(renderer->render(MatchRecorder::frame(match), 0.f)); // the state before the first step, as the log's first frame
+      }
       interrupted = 0;
       const auto previous = std::signal(SIGINT, onInterrupt);
       unsigned nextProgress = 0;
@@ -178,6 +217,8 @@ namespace
         goesOn = match.step();
         if(recorder)
           recorder->record(match);
+        if(encoder && match.thoughtInLastStep())
+          encoder->push(renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate)));
         if(!quiet && match.state().time >= nextProgress)
         {
           nextProgress = match.state().time + 30000;
@@ -194,11 +235,14 @@ namespace
       if(interrupted)
       {
         recorder.reset(); // removes the unfinished log
+        encoder.reset(); // and the unfinished video
         std::cerr << "mcsda match: interrupted at " << match.state().time / 1000 << " s of match time; nothing written\n";
         return 130;
       }
       if(recorder)
         recorder->close(match);
+      if(encoder)
+        encoder->finish();
       std::cout << MatchReport::table(match);
       std::cout << "\nsimulated " << match.state().time / 1000.0 << " s in " << seconds << " s wall (" << match.state().time / 1000.0 / std::max(seconds, 1e-9)
                 << "x real time)\n";

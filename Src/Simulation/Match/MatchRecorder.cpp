@@ -63,7 +63,9 @@ MatchLogFrame MatchRecorder::frame(const Match& match)
     entry.penalty = robot.penalty;
     entry.motion = static_cast<std::uint8_t>(simulated.motionRequest().motion);
     entry.activity = static_cast<std::uint8_t>(simulated.behaviorStatus().activity);
-    entry.action = -1;
+    entry.action = simulated.behaviorStatus().activity == BehaviorStatus::mcsdaDefender && simulated.defenderAction()
+      ? static_cast<std::int8_t>(simulated.defenderAction()->chosenAction)
+      : static_cast<std::int8_t>(-1);
     entry.headPan = robot.headPan;
     int depth = -1;
     for(const ActivationGraph::Node& node : simulated.activationGraph().graph)

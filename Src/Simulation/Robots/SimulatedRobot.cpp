@@ -50,6 +50,8 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
   theBehaviorStatus = &p.get<BehaviorStatus>("BehaviorStatus");
   theTeamBehaviorStatus = &p.get<TeamBehaviorStatus>("TeamBehaviorStatus");
   theActivationGraph = &p.get<ActivationGraph>("ActivationGraph");
+  if(p.getBlackboard().exists("DefenderAction"))
+    theDefenderAction = &p.get<DefenderAction>("DefenderAction");
 }
 
 void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBallState& delayedBall, SimulatedTeamCommunication& communication)

@@ -11,6 +11,7 @@
 
 #include "Representations/BehaviorControl/ActivationGraph.h"
 #include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/BehaviorControl/DefenderAction.h"
 #include "Representations/BehaviorControl/TeamBehaviorStatus.h"
 #include "Representations/Communication/TeamData.h"
 #include "Representations/Modeling/TeamBallModel.h"
@@ -50,6 +51,8 @@ public:
   const ActivationGraph& activationGraph() const { return *theActivationGraph; }
   const BallModel& ballModel() const { return *theBallModel; }
   const RobotPose& robotPose() const { return *theRobotPose; }
+  /** The MCSDA defender's decision, if the robot's module graph provides one (else nullptr). */
+  const DefenderAction* defenderAction() const { return theDefenderAction; }
   RobotProcess& process() { return *robotProcess; }
 
 private:
@@ -58,6 +61,7 @@ private:
 
   int index;
   Timings* profile = nullptr;
+  const DefenderAction* theDefenderAction = nullptr;
   std::unique_ptr<RobotProcess> robotProcess;
   SimulatedPerception perception;
   SimulatedGameController gameController;

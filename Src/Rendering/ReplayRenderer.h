@@ -1,0 +1,63 @@
+/**
+ * @file Rendering/ReplayRenderer.h
+ *
+ * Renders the frames of a match log as a replay: the scene posed from each (interpolated) log
+ * frame, seen by the chosen camera, with the overlay. Owns the off-screen context, so it is used
+ * on one thread.
+ */
+
+#pragma once
+
+#include "CameraView.h"
+#include "OffscreenContext.h"
+#include "RenderScene.h"
+#include "SceneRenderer.h"
+#include "Representations/Configuration/FieldDimensions.h"
+#include "Simulation/Match/MatchLogData.h"
+#include <memory>
+#include <string>
+
+class ReplayRenderer
+{
+public:
+  struct Options
+  {
+    std::string camera = "broadcast"; /**< broadcast, top, or a robot's scene name (robot1, robot21, ...): its first Camera. */
+    int width = 1280;
+    int height = 720;
+    int samples = 1; /**< Multisampling (1: none; 4 smooths edges at 2.5 times the rendering time). */
+    bool overlay = true;
+  };
+
+  /** Throws std::runtime_error for an unknown camera or a context that cannot be created. */
+  ReplayRenderer(const SceneModel& sceneModel, const FieldDimensions& field, const MatchLogHeader& header, const Options& options);
+
+  /** The composed image of a frame (valid until the next call); dt: seconds since the previous frame rendered (moves the broadcast camera). */
+  const cv::Mat& render(const MatchLogFrame& frame, float dt);
+
+  /** The camera of the last frame rendered. */
+  const CameraView& camera() const { return lastCamera; }
+
+  const RenderScene& scene() const { return renderScene; }
+
+  /** The state between two frames, t in [0, 1]: positions, headings (the short way round) and the ball interpolated; the rest from the nearer one. */
+  static MatchLogFrame interpolate(const MatchLogFrame& a, const MatchLogFrame& b, float t);
+
+  /** Whether a camera name is known for this scene (broadcast, top, or a robot of the scene with a camera). */
+  static bool knownCamera(const RenderScene& scene, const std::string& camera);
+
+private:
+  CameraView cameraFor(const MatchLogFrame& frame, float dt);
+
+  const FieldDimensions& field;
+  const MatchLogHeader& header;
+  Options options;
+  RenderScene renderScene;
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<SceneRenderer> renderer;
+  BroadcastCamera broadcast;
+  int cameraRobot = -1; /**< In renderScene.robots. */
+  int cameraLogRobot = -1; /**< In the log's robots. */
+  std::string teamColors[2];
+  CameraView lastCamera;
+};

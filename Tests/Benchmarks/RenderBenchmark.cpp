@@ -1,0 +1,157 @@
+/**
+ * @file RenderBenchmark.cpp
+ *
+ * Off-screen rendering of the 5 vs 5 scene at 1280x720 (broadcast camera, a frame of a real
+ * match), in parts and end to end:
+ * - BM_DrawFrame/samples/hd: drawing the scene (until glFinish), at 1280x720 (hd:1) or 64x36 (hd:0:
+ *   what the draw calls cost without the pixels).
+ * - BM_ReadFrame: the buffer turned into a top-down BGR image.
+ * - BM_Overlay: the overlay drawn on it.
+ * - BM_Encode: H.264 encoding alone (rendered frames pushed to the VideoEncoder), "fps".
+ * - BM_ReplayEndToEnd/samples: render + overlay + H.264 encoding (VideoEncoder on its own thread),
+ *   frames per second as the counter "fps".
+ * - BM_ReplayBHumanScene: end to end for another scene file given by MCSDA_RENDER_SCENE (e.g.
+ *   B-Human's full NAO model scene, loaded unchanged); skipped without it.
+ */
+
+#include "Rendering/ReplayOverlay.h"
+#include "Rendering/ReplayRenderer.h"
+#include "Rendering/ScenePosing.h"
+#include "Rendering/VideoEncoder.h"
+#include "Simulation/Match/Match.h"
+#include "Simulation/Match/MatchRecorder.h"
+#include "Simulation/Scene/SceneLoader.h"
+#include <benchmark/benchmark.h>
+#include <cstdlib>
+#include <filesystem>
+
+namespace
+{
+  const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
+
+  /** Two seconds of play of a match, as a log would hold it. */
+  struct Recorded
+  {
+    SceneModel sceneModel;
+    SimModel model;
+    MatchLogHeader header;
+    std::vector<MatchLogFrame> frames;
+
+    explicit Recorded(const std::string& scene) : sceneModel(SceneLoader::load(scene)), model(SimModel::build(sceneModel, config))
+    {
+      MatchSetup setup;
+      setup.configDirectory = config;
+      setup.scene = config + "/Scenes/Game5vs5.ros2";
+      setup.scenarios[0] = "MCSDA";
+      setup.scenarios[1] = "DirectAttack";
+      Match match(setup);
+      header = MatchRecorder::header(match, "render benchmark");
+      while(match.state().time < 60000 && match.step())
+        ;
+      while(frames.size() < 60 && match.step())
+        if(match.thoughtInLastStep())
+          frames.push_back(MatchRecorder::frame(match));
+    }
+  };
+
+  const Recorded& recorded()
+  {
+    static const Recorded instance(config + "/Scenes/Game5vs5.ros2");
+    return instance;
+  }
+
+  void BM_DrawFrame(benchmark::State& state)
+  {
+    const Recorded& r = recorded();
+    const RenderScene scene = RenderScene::build(r.sceneModel);
+    const int width = state.range(1) ? 1280 : 64, height = state.range(1) ? 720 : 36;
+    OffscreenContext context(width, height, static_cast<int>(state.range(0)));
+    SceneRenderer renderer(context, scene);
+    BroadcastCamera broadcast(4.5f, 3.f);
+    std::size_t f = 0;
+    for(auto _ : state)
+    {
+      const MatchLogFrame& frame = r.frames[f++ % r.frames.size()];
+      renderer.draw(broadcast.update(Vector2f(frame.ballX / 1000.f, frame.ballY / 1000.f), 1.f / 30.f, width, height), ScenePosing::fromLog(scene, r.header, frame));
+      context.gl().glFinish();
+    }
+    state.counters["triangles"] = static_cast<double>(scene.triangleCount());
+  }
+  BENCHMARK(BM_DrawFrame)->ArgNames({"samples", "hd"})->Args({1, 1})->Args({4, 1})->Args({1, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+  void BM_ReadFrame(benchmark::State& state)
+  {
+    const Recorded& r = recorded();
+    const RenderScene scene = RenderScene::build(r.sceneModel);
+    OffscreenContext context(1280, 720, 1);
+    for(auto _ : state)
+      benchmark::DoNotOptimize(context.image().data);
+  }
+  BENCHMARK(BM_ReadFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+  void BM_Overlay(benchmark::State& state)
+  {
+    const Recorded& r = recorded();
+    cv::Mat image(720, 1280, CV_8UC3, cv::Scalar(40, 140, 40));
+    BroadcastCamera broadcast(4.5f, 3.f);
+    const CameraView camera = broadcast.update(Vector2f::Zero(), 0.f, 1280, 720);
+    const std::string colours[2] = {"red", "blue"};
+    for(auto _ : state)
+      ReplayOverlay::draw(image, camera, r.header, r.frames.front(), colours);
+  }
+  BENCHMARK(BM_Overlay)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+  void BM_Encode(benchmark::State& state)
+  {
+    const Recorded& r = recorded();
+    ReplayRenderer::Options options;
+    ReplayRenderer renderer(r.sceneModel, r.model.field, r.header, options);
+    std::vector<cv::Mat> images;
+    for(std::size_t f = 0; f < 30; ++f)
+      images.push_back(renderer.render(r.frames[f % r.frames.size()], 1.f / 30.f).clone());
+    const std::string path = (std::filesystem::temp_directory_path() / "mcsda-encode-benchmark.mp4").string();
+    VideoEncoder encoder(path, 30.0, options.width, options.height);
+    std::size_t f = 0;
+    for(auto _ : state)
+      encoder.push(images[f++ % images.size()]);
+    encoder.finish();
+    std::filesystem::remove(path);
+    state.counters["fps"] = benchmark::Counter(static_cast<double>(f), benchmark::Counter::kIsRate);
+  }
+  BENCHMARK(BM_Encode)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(300);
+
+  void endToEnd(benchmark::State& state, const SceneModel& sceneModel, const Recorded& r, int samples)
+  {
+    ReplayRenderer::Options options;
+    options.samples = samples;
+    ReplayRenderer renderer(sceneModel, r.model.field, r.header, options);
+    const std::string path = (std::filesystem::temp_directory_path() / "mcsda-render-benchmark.mp4").string();
+    VideoEncoder encoder(path, 30.0, options.width, options.height);
+    std::size_t f = 0;
+    for(auto _ : state)
+      encoder.push(renderer.render(r.frames[f++ % r.frames.size()], 1.f / 30.f));
+    encoder.finish();
+    std::filesystem::remove(path);
+    state.counters["fps"] = benchmark::Counter(static_cast<double>(f), benchmark::Counter::kIsRate);
+    state.counters["triangles"] = static_cast<double>(renderer.scene().triangleCount());
+  }
+
+  void BM_ReplayEndToEnd(benchmark::State& state)
+  {
+    endToEnd(state, recorded().sceneModel, recorded(), static_cast<int>(state.range(0)));
+  }
+  BENCHMARK(BM_ReplayEndToEnd)->ArgName("samples")->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(300);
+
+  void BM_ReplayBHumanScene(benchmark::State& state)
+  {
+    const char* scene = std::getenv("MCSDA_RENDER_SCENE");
+    if(!scene)
+    {
+      state.SkipWithError("set MCSDA_RENDER_SCENE to a scene file (e.g. B-Human's Config/Scenes/BH.ros2)");
+      return;
+    }
+    static const SceneModel sceneModel = SceneLoader::load(scene);
+    endToEnd(state, sceneModel, recorded(), static_cast<int>(state.range(0)));
+  }
+  BENCHMARK(BM_ReplayBHumanScene)->ArgName("samples")->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(60);
+}

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# mcsda render on a real match log: the replay is an H.264 MP4 (yuv420p, as browsers play it) with
+# the expected frame count, size and duration (ffprobe), a PNG still has the asked size, and bad
+# input (a missing or corrupted log, an unknown camera, an odd size, an unwritable output path)
+# gives a clear message, a non-zero exit code and no video left behind.
+# Usage: renderReplay.sh MCSDA CONFIG_DIR WORK_DIR
+set -euo pipefail
+
+MCSDA="$1"
+CONFIG="$2"
+WORK="$3"
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+rm -rf "$WORK"
+mkdir -p "$WORK"
+cd "$WORK"
+"$MCSDA" match --duration 20 --home MCSDA --away DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
+
+# 2 s at 30 fps from 5 s: 61 frames.
+"$MCSDA" render match.log --from 5 --to 7 --size 320x240 --fps 30 --out replay.mp4 --quiet > render.txt
+probe() { ffprobe -v error -select_streams v:0 -show_entries "stream=$1" -of default=nw=1:nk=1 replay.mp4; }
+[ "$(probe codec_name)" = h264 ] || fail "codec $(probe codec_name)"
+[ "$(probe pix_fmt)" = yuv420p ] || fail "pixel format $(probe pix_fmt)"
+[ "$(probe width)x$(probe height)" = 320x240 ] || fail "size $(probe width)x$(probe height)"
+frames="$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of default=nw=1:nk=1 replay.mp4)"
+[ "$frames" = 61 ] || fail "$frames frames decoded, not 61"
+duration="$(probe duration)"
+awk -v d="$duration" 'BEGIN { exit !(d > 2.0 && d < 2.07) }' || fail "duration $duration s"
+ffprobe -v error -show_entries format=format_name -of default=nw=1:nk=1 replay.mp4 | grep -q mp4 || fail "not an MP4 container"
+ls -a | grep -q partial && fail "a temporary file is left"
+
+"$MCSDA" render match.log --png 6 --camera top --size 400x300 --out still.png > /dev/null
+[ "$(ffprobe -v error -show_entries stream=width,height -of csv=p=0 still.png)" = "400,300" ] || fail "still size"
+"$MCSDA" render match.log --png 6 --camera robot2 --size 320x240 --out robot.png > /dev/null || fail "robot camera"
+
+expect() # EXIT-CODE MESSAGE-PATTERN COMMAND...
+{
+  local code="$1" pattern="$2"
+  shift 2
+  set +e
+  "$@" > out.txt 2> err.txt
+  local got=$?
+  set -e
+  [ "$got" = "$code" ] || fail "'$*' exited with $got, not $code: $(cat err.txt)"
+  grep -q -- "$pattern" err.txt || fail "'$*' said '$(cat err.txt)', not '$pattern'"
+}
+expect 2 "missing.log: byte 0: cannot open" "$MCSDA" render missing.log --out a.mp4
+head -c 2000 match.log > cut.log
+expect 2 "cut.log: byte" "$MCSDA" render cut.log --out a.mp4
+expect 2 "unknown camera 'sky'" "$MCSDA" render match.log --camera sky --out a.mp4
+expect 2 "must be even" "$MCSDA" render match.log --size 321x240 --out a.mp4
+expect 1 "cannot write" "$MCSDA" render match.log --from 5 --to 6 --out /proc/replay.mp4
+expect 2 "unknown option '--colour'" "$MCSDA" render match.log --colour red
+[ ! -e a.mp4 ] || fail "a video was written for bad input"
+echo "render replay: all checks passed"
