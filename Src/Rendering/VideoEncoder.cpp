@@ -3,6 +3,7 @@
  */
 
 #include "VideoEncoder.h"
+#include "Mp4FastStart.h"
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -77,6 +78,20 @@ void VideoEncoder::stop()
 void VideoEncoder::finish()
 {
   stop();
+  // The index in front, for browsers that play while loading.
+  const std::string indexed = temporary + ".faststart.mp4";
+  try
+  {
+    if(Mp4FastStart::rewrite(temporary, indexed))
+      std::filesystem::rename(indexed, temporary);
+  }
+  catch(const std::exception&)
+  {
+    std::remove(indexed.c_str());
+    std::remove(temporary.c_str());
+    finished = true;
+    throw;
+  }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if(error)

@@ -5,7 +5,8 @@
  * on a thread of its own, fed through a short queue, so that rendering and encoding run at the
  * same time. The file is written under a temporary name in the same folder and renamed to the
  * final one by finish(); a writer destroyed without finish() removes it, so no half-written
- * video is ever left under the final name. (OpenCV 4.6 passes no codec options to FFmpeg, so
+ * video is ever left under the final name. Before the rename the index is moved to the front
+ * (Mp4FastStart), so that browsers play the video while it loads. (OpenCV 4.6 passes no codec options to FFmpeg, so
  * x264 runs with its default preset, medium, on all cores.)
  */
 
@@ -31,7 +32,7 @@ public:
   /** Queues a frame (BGR, the size given; copied); waits while the queue is full. */
   void push(const cv::Mat& frame);
 
-  /** Encodes what is queued, closes the file and renames it to the final name; throws std::runtime_error. */
+  /** Encodes what is queued, closes the file, moves its index to the front and renames it to the final name; throws std::runtime_error. */
   void finish();
 
   /** Drops the video: stops, removes the temporary file. */

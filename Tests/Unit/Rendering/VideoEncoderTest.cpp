@@ -2,11 +2,14 @@
  * @file VideoEncoderTest.cpp
  *
  * The H.264 writer: a video decodes with OpenCV's VideoCapture with the frames, size and rate it
- * was written with and what was drawn in them; a writer given up leaves nothing behind; bad
+ * was written with and what was drawn in them, its index in front of the media data; a writer
+ * given up leaves nothing behind; bad
  * paths and sizes are refused.
  */
 
 #include "Rendering/VideoEncoder.h"
+#include <algorithm>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -42,6 +45,24 @@ TEST(VideoEncoderTest, AVideoDecodesWithItsFramesSizeRateAndContent)
     encoder.finish();
   }
   ASSERT_TRUE(std::filesystem::exists(path));
+  // The index ('moov') comes before the media data ('mdat'), right after 'ftyp'.
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::string> boxes;
+    unsigned char header[8];
+    for(std::uint64_t offset = 0; boxes.size() < 8 && in.seekg(static_cast<std::streamoff>(offset)) && in.read(reinterpret_cast<char*>(header), 8);)
+    {
+      boxes.emplace_back(reinterpret_cast<const char*>(header + 4), 4);
+      const std::uint64_t size = (std::uint64_t(header[0]) << 24) | (std::uint64_t(header[1]) << 16) | (std::uint64_t(header[2]) << 8) | header[3];
+      if(size < 8)
+        break;
+      offset += size;
+    }
+    ASSERT_GE(boxes.size(), 3u);
+    EXPECT_EQ(boxes[0], "ftyp");
+    EXPECT_EQ(boxes[1], "moov");
+    EXPECT_NE(std::find(boxes.begin(), boxes.end(), "mdat"), boxes.end());
+  }
   cv::VideoCapture capture(path);
   ASSERT_TRUE(capture.isOpened());
   EXPECT_EQ(capture.get(cv::CAP_PROP_FRAME_WIDTH), 320.0);
