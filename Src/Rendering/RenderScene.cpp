@@ -79,14 +79,15 @@ RenderScene RenderScene::build(const SceneModel& model)
         return ownerOfObject[o];
     return -1;
   };
-  for(Robot& robot : scene.robots)
-    for(std::size_t s = 0; s < model.sensors().size() && robot.cameraSensor < 0; ++s)
+  for(std::size_t r = 0; r < scene.robots.size(); ++r)
+    for(std::size_t s = 0; s < model.sensors().size() && scene.robots[r].cameraSensor < 0; ++s)
     {
       const SceneSensor& sensor = model.sensors()[s];
-      if(sensor.kind == SceneSensor::camera && ownerOf(sensor.object) == static_cast<int>(&robot - scene.robots.data()))
+      Robot& robot = scene.robots[r];
+      if(sensor.kind == SceneSensor::camera && ownerOf(sensor.object) == static_cast<int>(r))
       {
         robot.cameraSensor = static_cast<int>(s);
-        robot.cameraLocal = ownerFrames[&robot - scene.robots.data()].inverse() * sensor.pose;
+        robot.cameraLocal = ownerFrames[r].inverse() * sensor.pose;
         robot.cameraAngleX = sensor.angleX;
         robot.cameraAngleY = sensor.angleY;
       }

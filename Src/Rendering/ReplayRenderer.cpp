@@ -13,8 +13,9 @@ ReplayRenderer::ReplayRenderer(const SceneModel& sceneModel, const FieldDimensio
   : field(field), header(header), options(options), renderScene(RenderScene::build(sceneModel)),
     broadcast(field.xPosOpponentGroundLine / 1000.f, field.yPosLeftSideline / 1000.f)
 {
-  if(!knownCamera(renderScene, options.camera))
-    throw std::runtime_error("unknown camera '" + options.camera + "' (broadcast, top, or a robot of the scene with a Camera, e.g. robot1)");
+  const std::string error = cameraError(renderScene, options.camera);
+  if(!error.empty())
+    throw std::runtime_error(error);
   if(options.camera != "broadcast" && options.camera != "top")
   {
     cameraRobot = renderScene.findRobot(options.camera);
@@ -29,12 +30,14 @@ ReplayRenderer::ReplayRenderer(const SceneModel& sceneModel, const FieldDimensio
   renderer = std::make_unique<SceneRenderer>(*context, renderScene);
 }
 
-bool ReplayRenderer::knownCamera(const RenderScene& scene, const std::string& camera)
+std::string ReplayRenderer::cameraError(const RenderScene& scene, const std::string& camera)
 {
   if(camera == "broadcast" || camera == "top")
-    return true;
+    return "";
   const int robot = scene.findRobot(camera);
-  return robot >= 0 && scene.robots[robot].cameraSensor >= 0;
+  if(robot >= 0 && scene.robots[robot].cameraSensor >= 0)
+    return "";
+  return "unknown camera '" + camera + "' (broadcast, top, or a robot of the scene with a Camera, e.g. robot1)";
 }
 
 CameraView ReplayRenderer::cameraFor(const MatchLogFrame& frame, float dt)

@@ -43,8 +43,8 @@ public:
   /** The state between two frames, t in [0, 1]: positions, headings (the short way round) and the ball interpolated; the rest from the nearer one. */
   static MatchLogFrame interpolate(const MatchLogFrame& a, const MatchLogFrame& b, float t);
 
-  /** Whether a camera name is known for this scene (broadcast, top, or a robot of the scene with a camera). */
-  static bool knownCamera(const RenderScene& scene, const std::string& camera);
+  /** Why a camera name does not work for this scene (broadcast, top, or a robot of the scene with a camera), empty if it does. */
+  static std::string cameraError(const RenderScene& scene, const std::string& camera);
 
 private:
   CameraView cameraFor(const MatchLogFrame& frame, float dt);

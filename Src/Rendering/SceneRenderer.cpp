@@ -194,6 +194,16 @@ SceneRenderer::SceneRenderer(OffscreenContext& context, const RenderScene& scene
     }
   }
   gl.glGenBuffers(1, &instanceBuffer);
+  gl.glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer);
+  for(const unsigned vertexArray : vertexArrays)
+  {
+    gl.glBindVertexArray(vertexArray);
+    for(unsigned column = 0; column < 4; ++column)
+    {
+      gl.glEnableVertexAttribArray(3 + column);
+      gl.glVertexAttribDivisor(3 + column, 1);
+    }
+  }
 
   // Textures, bottom row first as OpenGL expects.
   textures.resize(scene.textures.size());
@@ -325,12 +335,8 @@ void SceneRenderer::draw(const CameraView& camera, const ScenePoses& poses)
     else
       gl.glDisable(GL_BLEND);
     gl.glBindVertexArray(vertexArrays[batch.mesh]);
-    for(unsigned column = 0; column < 4; ++column)
-    {
-      gl.glEnableVertexAttribArray(3 + column);
+    for(unsigned column = 0; column < 4; ++column) // the batch's matrices in this frame's instance buffer
       gl.glVertexAttribPointer(3 + column, 4, GL_FLOAT, GL_FALSE, sizeof(Matrix4f), reinterpret_cast<const void*>((batchStart[b] * 16 + column * 4) * sizeof(float)));
-      gl.glVertexAttribDivisor(3 + column, 1);
-    }
     gl.glDrawArraysInstanced(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.meshes[batch.mesh].triangles() * 3), static_cast<GLsizei>(count));
   }
   gl.glBindVertexArray(0);

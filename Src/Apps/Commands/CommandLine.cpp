@@ -83,3 +83,14 @@ int CommandLine::runLoading(const char* command, const std::function<int()>& job
   }
   return badInput;
 }
+
+bool CommandLine::parseSize(const std::string& text, int& width, int& height)
+{
+  const std::size_t x = text.find('x');
+  long long w = 0, h = 0;
+  if(x == std::string::npos || !parseInteger(text.substr(0, x), w) || !parseInteger(text.substr(x + 1), h) || w < 16 || h < 16 || w > 8192 || h > 8192)
+    return false;
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+  return true;
+}

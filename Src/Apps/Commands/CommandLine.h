@@ -44,6 +44,9 @@ namespace CommandLine
   /** Parses a whole text as an integer. */
   bool parseInteger(const std::string& text, long long& value);
 
+  /** Parses an image size "WxH" (16 to 8192 each). */
+  bool parseSize(const std::string& text, int& width, int& height);
+
   /** The first of the scenarios that has no folder Scenarios/<name> in configDirectory, or "" if all exist. */
   std::string missingScenario(const std::string& configDirectory, const std::vector<std::string>& scenarios);
 

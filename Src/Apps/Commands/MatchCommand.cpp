@@ -81,7 +81,7 @@ namespace
     }
     MatchSetup setup;
     std::string config, logFile, jsonFile, videoFile, camera = "broadcast";
-    long long videoWidth = 1280, videoHeight = 720;
+    int videoWidth = 1280, videoHeight = 720;
     bool quiet = false;
     long long duration = -1, matches = 1, threads = 2;
     for(std::size_t i = 0; i < arguments.size(); ++i)
@@ -132,9 +132,7 @@ namespace
         videoFile = value;
       else if(option == "--camera" && !value.empty())
         camera = value;
-      else if(option == "--video-size" && value.find('x') != std::string::npos && CommandLine::parseInteger(value.substr(0, value.find('x')), videoWidth) &&
-        CommandLine::parseInteger(value.substr(value.find('x') + 1), videoHeight) && videoWidth >= 16 && videoHeight >= 16 && videoWidth <= 8192 &&
-        videoHeight <= 8192 && videoWidth % 2 == 0 && videoHeight % 2 == 0)
+      else if(option == "--video-size" && CommandLine::parseSize(value, videoWidth, videoHeight) && videoWidth % 2 == 0 && videoHeight % 2 == 0)
         ;
       else if(option == "--config" && !value.empty())
         config = value;
@@ -196,15 +194,16 @@ namespace
       {
         videoHeader = MatchRecorder::header(match, "mcsda match --video");
         const SceneModel scene = SceneLoader::load(setup.scene);
-        if(!ReplayRenderer::knownCamera(RenderScene::build(scene), camera))
+        const std::string cameraError = ReplayRenderer::cameraError(RenderScene::build(scene), camera);
+        if(!cameraError.empty())
         {
-          std::cerr << "mcsda match: unknown camera '" << camera << "' (broadcast, top, or a robot of the scene with a Camera, e.g. robot1)\n";
+          std::cerr << "mcsda match: " << cameraError << "\n";
           return CommandLine::badInput;
         }
         ReplayRenderer::Options options;
         options.camera = camera;
-        options.width = static_cast<int>(videoWidth);
-        options.height = static_cast<int>(videoHeight);
+        options.width = videoWidth;
+        options.height = videoHeight;
         renderer = std::make_unique<ReplayRenderer>(scene, match.model().field, videoHeader, options);
         encoder = std::make_unique<VideoEncoder>(videoFile, match.model().match.behaviorRate, options.width, options.height);
         encoder->push(renderer->render(MatchRecorder::frame(match), 0.f)); // the state before the first step, as the log's first frame

@@ -54,19 +54,6 @@ namespace
     interrupted = 1;
   }
 
-  bool parseSize(const std::string& text, int& width, int& height)
-  {
-    const std::size_t x = text.find('x');
-    long long w = 0, h = 0;
-    if(x == std::string::npos || !CommandLine::parseInteger(text.substr(0, x), w) || !CommandLine::parseInteger(text.substr(x + 1), h))
-      return false;
-    if(w < 16 || h < 16 || w > 8192 || h > 8192)
-      return false;
-    width = static_cast<int>(w);
-    height = static_cast<int>(h);
-    return true;
-  }
-
   bool parseSeconds(const std::string& text, double& seconds)
   {
     char* end = nullptr;
@@ -152,7 +139,7 @@ namespace
         out = value;
       else if(option == "--camera" && !value.empty())
         options.camera = value;
-      else if(option == "--size" && parseSize(value, options.width, options.height))
+      else if(option == "--size" && CommandLine::parseSize(value, options.width, options.height))
         ;
       else if(option == "--fps" && parseSeconds(value, fps) && fps >= 1.0 && fps <= 240.0)
         ;
@@ -212,9 +199,10 @@ namespace
       const std::string configDirectory = CommandLine::configDirectory(config.empty() ? log.header.configDirectory : config);
       const SceneModel sceneModel = SceneLoader::load(scene.empty() ? log.header.scene : scene);
       const SimModel model = SimModel::build(sceneModel, configDirectory);
-      if(!ReplayRenderer::knownCamera(RenderScene::build(sceneModel), options.camera))
+      const std::string cameraError = ReplayRenderer::cameraError(RenderScene::build(sceneModel), options.camera);
+      if(!cameraError.empty())
       {
-        std::cerr << "mcsda render: unknown camera '" << options.camera << "' (broadcast, top, or a robot of the scene with a Camera, e.g. robot1)\n";
+        std::cerr << "mcsda render: " << cameraError << "\n";
         return CommandLine::badInput;
       }
       ReplayRenderer renderer(sceneModel, model.field, log.header, options);
