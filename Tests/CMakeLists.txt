@@ -118,6 +118,12 @@ set_tests_properties(App.TrainKilledAndResumedEqualsUninterrupted PROPERTIES PAS
 add_test(NAME App.RenderReplayDecodesAndRejectsBadInput
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/renderReplay.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/RenderReplay)
 set_tests_properties(App.RenderReplayDecodesAndRejectsBadInput PROPERTIES PASS_REGULAR_EXPRESSION "render replay: all checks passed")
+add_test(NAME App.ReplayPlaysInABrowser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/browserPlayback.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/BrowserPlayback)
+set_tests_properties(App.ReplayPlaysInABrowser PROPERTIES PASS_REGULAR_EXPRESSION "browser playback: all checks passed")
+add_test(NAME App.TrainLogsRollInsWhoseSearchesRender
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/renderSearches.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/RenderSearches)
+set_tests_properties(App.TrainLogsRollInsWhoseSearchesRender PROPERTIES PASS_REGULAR_EXPRESSION "render searches: all checks passed")
 add_test(NAME App.TrainRejectsMalformedParameters
   COMMAND mcsda train --parameters ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/badParameters.cfg --work ${CMAKE_CURRENT_BINARY_DIR}/TrainBadParameters)
 set_tests_properties(App.TrainRejectsMalformedParameters PROPERTIES PASS_REGULAR_EXPRESSION "badParameters.cfg:4: unknown attribute 'horizn'")

@@ -3,6 +3,7 @@
  */
 
 #include "ReplayOverlay.h"
+#include "SearchOverlay.h"
 #include "Representations/BehaviorControl/DefenderAction.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/WorldState.h"
@@ -65,22 +66,14 @@ std::string ReplayOverlay::state(const MatchLogFrame& frame)
 }
 
 void ReplayOverlay::draw(cv::Mat& image, const CameraView& camera, const MatchLogHeader& header, const MatchLogFrame& frame, const std::string teamColors[2],
-  const std::vector<OverlayRollout>& rollouts)
+  const MatchLogSearch* search)
 {
   const double scale = std::max(0.4, image.rows / 720.0);
   const auto px = [&](double value) { return static_cast<int>(std::lround(value * scale)); };
 
-  // Rollouts, below everything else: thin lines, the chosen action's bright.
-  for(const OverlayRollout& rollout : rollouts)
-  {
-    std::vector<cv::Point> points;
-    Vector2f pixel;
-    for(const Vector2f& p : rollout.path)
-      if(camera.project(Vector3f(p.x() / 1000.f, p.y() / 1000.f, 0.01f), pixel))
-        points.push_back(toPoint(pixel));
-    if(points.size() >= 2)
-      cv::polylines(image, points, false, rollout.chosen ? cv::Scalar(0, 230, 255) : cv::Scalar(200, 200, 200), rollout.chosen ? px(2) : 1, cv::LINE_AA);
-  }
+  // The search below everything else.
+  if(search)
+    SearchOverlay::draw(image, camera, *search);
 
   // Each robot: the MCSDA defender's action on the ground, the player number above the head.
   for(std::size_t i = 0; i < header.robots.size() && i < frame.robots.size(); ++i)

@@ -4,8 +4,8 @@
  * What is drawn over a rendered frame of a replay (OpenCV imgproc): a scoreboard with both
  * teams' colours and score, the half, game clock, game state and set play; each player's number
  * in its team's colour above its head; the current action of each MCSDA defender as an arrow on
- * the ground (a ring for stand); and, where given, the Monte Carlo rollouts of its current
- * decision as polylines from the robot (as in the paper's Fig. 2).
+ * the ground (a ring for stand); and, where given, the Monte Carlo search of its current
+ * decision (SearchOverlay, as in the paper's Fig. 2).
  */
 
 #pragma once
@@ -16,14 +16,6 @@
 #include <string>
 #include <vector>
 
-/** A rollout to show: the robot's path (world, mm) and its value. */
-struct OverlayRollout
-{
-  std::vector<Vector2f> path;
-  float value = 0.f;
-  bool chosen = false; /**< Of the action the search chose. */
-};
-
 namespace ReplayOverlay
 {
   /** The BGR colour of a SimRobot team colour name (red, blue, yellow, black, white, green, orange, purple, brown, gray); gray if unknown. */
@@ -32,9 +24,10 @@ namespace ReplayOverlay
   /**
    * Draws the overlay of a log frame onto image (BGR, as the camera sees it).
    * @param teamColors The two teams' colour names.
+   * @param search The search of the current MCSDA decision to show, if any.
    */
   void draw(cv::Mat& image, const CameraView& camera, const MatchLogHeader& header, const MatchLogFrame& frame, const std::string teamColors[2],
-    const std::vector<OverlayRollout>& rollouts = {});
+    const MatchLogSearch* search = nullptr);
 
   /** "1st half 07:23" style clock text of a frame. */
   std::string clock(const MatchLogFrame& frame);

@@ -64,13 +64,13 @@ CameraView ReplayRenderer::cameraFor(const MatchLogFrame& frame, float dt)
   return CameraView::sensor(camera, robot.cameraAngleX, robot.cameraAngleY, options.width, options.height);
 }
 
-const cv::Mat& ReplayRenderer::render(const MatchLogFrame& frame, float dt)
+const cv::Mat& ReplayRenderer::render(const MatchLogFrame& frame, float dt, const MatchLogSearch* search)
 {
   lastCamera = cameraFor(frame, dt);
   renderer->draw(lastCamera, ScenePosing::fromLog(renderScene, header, frame));
   cv::Mat& image = context->image();
   if(options.overlay)
-    ReplayOverlay::draw(image, lastCamera, header, frame, teamColors);
+    ReplayOverlay::draw(image, lastCamera, header, frame, teamColors, search);
   return image;
 }
 

@@ -32,8 +32,11 @@ public:
   /** Throws std::runtime_error for an unknown camera or a context that cannot be created. */
   ReplayRenderer(const SceneModel& sceneModel, const FieldDimensions& field, const MatchLogHeader& header, const Options& options);
 
-  /** The composed image of a frame (valid until the next call); dt: seconds since the previous frame rendered (moves the broadcast camera). */
-  const cv::Mat& render(const MatchLogFrame& frame, float dt);
+  /**
+   * The composed image of a frame (valid until the next call); dt: match seconds since the previous frame rendered (moves the broadcast camera);
+   * search: an MCSDA decision's search to show in the overlay.
+   */
+  const cv::Mat& render(const MatchLogFrame& frame, float dt, const MatchLogSearch* search = nullptr);
 
   /** The camera of the last frame rendered. */
   const CameraView& camera() const { return lastCamera; }

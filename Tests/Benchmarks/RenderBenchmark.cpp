@@ -6,7 +6,8 @@
  * - BM_DrawFrame/samples/hd: drawing the scene (until glFinish), at 1280x720 (hd:1) or 64x36 (hd:0:
  *   what the draw calls cost without the pixels).
  * - BM_ReadFrame: the buffer turned into a top-down BGR image.
- * - BM_Overlay: the overlay drawn on it.
+ * - BM_Overlay/search: the overlay drawn on it, without (0) or with (1) the Monte Carlo search of a
+ *   decision (5 actions of 8 rollouts of 4 points, as mcsda train --log records them).
  * - BM_Encode: H.264 encoding alone (rendered frames pushed to the VideoEncoder), "fps".
  * - BM_ReplayEndToEnd/samples: render + overlay + H.264 encoding (VideoEncoder on its own thread),
  *   frames per second as the counter "fps".
@@ -96,10 +97,31 @@ namespace
     BroadcastCamera broadcast(4.5f, 3.f);
     const CameraView camera = broadcast.update(Vector2f::Zero(), 0.f, 1280, 720);
     const std::string colours[2] = {"red", "blue"};
+    MatchLogSearch search;
+    search.robot = 1;
+    const MatchLogRobotFrame& learner = r.frames.front().robots[1];
+    for(std::uint8_t a = 0; a < 5; ++a)
+    {
+      MatchLogActionValue action;
+      action.action = a;
+      for(int k = 0; k < 8; ++k)
+      {
+        MatchLogRollout rollout;
+        for(int p = 0; p < 4; ++p)
+        {
+          rollout.learner.push_back({learner.x + 100.f * static_cast<float>(p * (a % 3)), learner.y + 30.f * static_cast<float>(k - p)});
+          rollout.ball.push_back({r.frames.front().ballX + 200.f * static_cast<float>(p), r.frames.front().ballY - 50.f * static_cast<float>(k)});
+        }
+        action.rollouts.push_back(rollout);
+      }
+      action.value = 2.f + 0.01f * static_cast<float>(a);
+      search.actions.push_back(action);
+    }
+    search.best = 4;
     for(auto _ : state)
-      ReplayOverlay::draw(image, camera, r.header, r.frames.front(), colours);
+      ReplayOverlay::draw(image, camera, r.header, r.frames.front(), colours, state.range(0) ? &search : nullptr);
   }
-  BENCHMARK(BM_Overlay)->Unit(benchmark::kMillisecond)->UseRealTime();
+  BENCHMARK(BM_Overlay)->ArgName("search")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
   void BM_Encode(benchmark::State& state)
   {

@@ -71,10 +71,19 @@ namespace
     {
       MatchLogReader reader(arguments[1]);
       std::size_t counts[eventTypes] = {};
-      std::size_t otherEvents = 0;
+      std::size_t otherEvents = 0, searches = 0, rollouts = 0;
+      std::uint32_t firstSearch = 0, lastSearch = 0;
       for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
         if(type == MatchLogFormat::eventRecord)
           ++(reader.event().type < eventTypes ? counts[reader.event().type] : otherEvents);
+        else if(type == MatchLogFormat::searchRecord)
+        {
+          firstSearch = searches ? std::min(firstSearch, reader.search().time) : reader.search().time;
+          lastSearch = std::max(lastSearch, reader.search().time);
+          ++searches;
+          for(const MatchLogActionValue& action : reader.search().actions)
+            rollouts += action.rollouts.size();
+        }
       const MatchLogHeader& header = reader.header();
       const MatchLogEnd& end = reader.end();
       std::cout << arguments[1] << ": match log, format version " << MatchLogFormat::version << ", " << reader.fileSize() << " bytes\n"
@@ -92,6 +101,8 @@ namespace
         std::cout << "  " << eventNames[i] << ": " << counts[i] << "\n";
       if(otherEvents)
         std::cout << "  other: " << otherEvents << "\n";
+      if(searches)
+        std::printf("MCSDA searches: %zu decisions at %.2f s to %.2f s (match time), %zu rollouts\n", searches, firstSearch / 1000.0, lastSearch / 1000.0, rollouts);
       if(reader.skippedRecords())
         std::cout << "skipped records of later format additions: " << reader.skippedRecords() << "\n";
       return 0;

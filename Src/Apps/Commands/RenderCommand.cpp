@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "Rendering/ReplayRenderer.h"
+#include "Rendering/SearchOverlay.h"
 #include "Rendering/VideoEncoder.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogReader.h"
@@ -26,19 +27,25 @@ namespace
 {
   const char* const usage =
     "Usage: mcsda render LOG [--out FILE] [--camera broadcast|top|ROBOT] [--size WxH] [--fps F]\n"
-    "                    [--from S] [--to S] [--png T] [--samples N] [--no-overlay]\n"
-    "                    [--scene FILE] [--config DIR] [--quiet]\n\n"
+    "                    [--from S] [--to S] [--searches] [--speed X] [--png T] [--samples N]\n"
+    "                    [--no-overlay] [--scene FILE] [--config DIR] [--quiet]\n\n"
     "Renders a match log (mcsda match --log) off-screen with OSMesa into an H.264 MP4 replay\n"
     "(plays in a browser's video element): the SimRobot scene as SimRobot lights it, posed from\n"
     "every log frame, with an overlay of both teams' colours and score, the game clock and state,\n"
-    "each player's number and each MCSDA defender's current action as an arrow. Rendering and\n"
-    "encoding run at the same time; a progress line shows frames done and the ETA.\n"
+    "each player's number and each MCSDA defender's current action as an arrow. Where the log holds\n"
+    "the Monte Carlo searches of MCSDA decisions (roll-ins recorded by mcsda train --log), each is\n"
+    "shown for 2 s as in the paper's Fig. 2: every rollout's path per action, the ball at its end,\n"
+    "and a panel of V(s,a) marking the best action and the policy's. Rendering and encoding run at\n"
+    "the same time; a progress line shows frames done and the ETA.\n"
     "  --out FILE       the video (default replay.mp4; written under a temporary name in the same\n"
     "                   folder and renamed when complete)\n"
     "  --camera C       broadcast (default: from the side, following the ball), top (orthographic,\n"
     "                   the whole carpet) or a robot's scene name (robot1, robot21, ...): its camera\n"
     "  --size WxH       default 1280x720 (even numbers)    --fps F   default 30\n"
     "  --from S, --to S match time in seconds since the start (default: the whole log)\n"
+    "  --searches       only from 2 s before the log's first search to 2 s after its last\n"
+    "                   (--from and --to still narrow it)\n"
+    "  --speed X        match seconds per video second (default 1; 0.25 is four times slower)\n"
     "  --png T          write the single frame at T seconds as a PNG (default name replay.png)\n"
     "  --samples N      multisampling (default 1 for videos: 60 frames/s at 1280x720 on 2 cores;\n"
     "                   4 for --png; 4 smooths edges at 2.5 times the rendering time)\n"
@@ -97,8 +104,8 @@ namespace
     }
     std::string logFile, out, scene, config;
     ReplayRenderer::Options options;
-    double fps = 30.0, from = 0.0, to = -1.0, pngTime = -1.0;
-    bool quiet = false, samplesGiven = false;
+    double fps = 30.0, from = -1.0, to = -1.0, pngTime = -1.0, speed = 1.0;
+    bool quiet = false, samplesGiven = false, searchesOnly = false;
     for(std::size_t i = 0; i < arguments.size(); ++i)
     {
       const std::string& option = arguments[i];
@@ -112,6 +119,11 @@ namespace
         options.overlay = false;
         continue;
       }
+      if(option == "--searches")
+      {
+        searchesOnly = true;
+        continue;
+      }
       if(option.rfind("--", 0) != 0)
       {
         if(!logFile.empty())
@@ -122,7 +134,7 @@ namespace
         logFile = option;
         continue;
       }
-      static const char* const withValue[] = {"--out", "--camera", "--size", "--fps", "--from", "--to", "--png", "--samples", "--scene", "--config"};
+      static const char* const withValue[] = {"--out", "--camera", "--size", "--fps", "--from", "--to", "--png", "--samples", "--scene", "--config", "--speed"};
       if(std::find(std::begin(withValue), std::end(withValue), option) == std::end(withValue))
       {
         std::cerr << "mcsda render: unknown option '" << option << "' (see mcsda render --help)\n";
@@ -146,6 +158,8 @@ namespace
       else if(option == "--from" && parseSeconds(value, from))
         ;
       else if(option == "--to" && parseSeconds(value, to))
+        ;
+      else if(option == "--speed" && parseSeconds(value, speed) && speed >= 0.05 && speed <= 10.0)
         ;
       else if(option == "--png" && parseSeconds(value, pngTime))
         ;
@@ -195,6 +209,11 @@ namespace
       std::cerr << logFile << ": the log has no frames to render\n";
       return CommandLine::badInput;
     }
+    if(searchesOnly && log.searches.empty())
+    {
+      std::cerr << logFile << ": --searches, but the log holds no MCSDA searches (mcsda train --log records them)\n";
+      return CommandLine::badInput;
+    }
     return CommandLine::runLoading("mcsda render", [&]() -> int {
       const std::string configDirectory = CommandLine::configDirectory(config.empty() ? log.header.configDirectory : config);
       const SceneModel sceneModel = SceneLoader::load(scene.empty() ? log.header.scene : scene);
@@ -210,7 +229,8 @@ namespace
       const double first = log.frames.front().time, last = log.frames.back().time;
       if(still)
       {
-        const cv::Mat& image = renderer.render(frameAt(log.frames, std::clamp(pngTime * 1000.0, first, last)), 0.f);
+        const double time = std::clamp(pngTime * 1000.0, first, last);
+        const cv::Mat& image = renderer.render(frameAt(log.frames, time), 0.f, SearchOverlay::at(log.searches, time));
         const std::string temporary = out + ".part.png";
         if(!cv::imwrite(temporary, image))
           throw std::runtime_error(out + ": cannot write the image there");
@@ -218,10 +238,21 @@ namespace
         std::cout << "wrote " << out << " (" << options.width << "x" << options.height << ", " << options.camera << " camera, t = " << pngTime << " s)\n";
         return 0;
       }
-      const double start = std::max(first, from * 1000.0), end = to >= 0.0 ? std::min(last, to * 1000.0) : last;
+      double start = first, end = last;
+      if(searchesOnly)
+      {
+        const auto [earliest, latest] = std::minmax_element(log.searches.begin(), log.searches.end(), [](const MatchLogSearch& a, const MatchLogSearch& b) { return a.time < b.time; });
+        start = std::max(first, earliest->time - 2000.0);
+        end = std::min(last, latest->time + static_cast<double>(SearchOverlay::holdTime));
+      }
+      if(from >= 0.0)
+        start = std::max(start, from * 1000.0);
+      if(to >= 0.0)
+        end = std::min(end, to * 1000.0);
       if(end < start)
-        throw std::runtime_error("--from " + std::to_string(from) + " is after --to or the end of the log");
-      const int frames = static_cast<int>(std::floor((end - start) / 1000.0 * fps)) + 1;
+        throw std::runtime_error("the time span to render is empty (--from after --to or after the end of the log or its searches)");
+      const double step = 1000.0 / fps * speed; // match ms per video frame
+      const int frames = static_cast<int>(std::floor((end - start) / 1000.0 * fps / speed + 1e-9)) + 1;
       VideoEncoder encoder(out, fps, options.width, options.height);
       std::signal(SIGINT, onInterrupt);
       std::signal(SIGTERM, onInterrupt);
@@ -236,7 +267,8 @@ namespace
           std::cerr << "\nmcsda render: interrupted; no video written\n";
           return 130;
         }
-        encoder.push(renderer.render(frameAt(log.frames, start + f * 1000.0 / fps), f ? static_cast<float>(1.0 / fps) : 0.f));
+        const double time = start + f * step;
+        encoder.push(renderer.render(frameAt(log.frames, time), f ? static_cast<float>(step / 1000.0) : 0.f, SearchOverlay::at(log.searches, time)));
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
         const int percent = (f + 1) * 10 / frames;
         if(!quiet && ((tty && (f % 10 == 0 || f + 1 == frames)) || (!tty && percent != lastReported)))
@@ -250,7 +282,12 @@ namespace
       if(!quiet && tty)
         std::fprintf(stderr, "\n");
       std::cout << "wrote " << out << ": " << frames << " frames, " << options.width << "x" << options.height << " at " << fps << " fps ("
-                << (frames / fps) << " s of match time from " << start / 1000.0 << " s), " << options.camera << " camera; " << seconds << " s, "
+                << (frames / fps * speed) << " s of match time from " << start / 1000.0 << " s";
+      if(speed != 1.0)
+        std::cout << " at speed " << speed;
+      if(!log.searches.empty())
+        std::cout << ", " << log.searches.size() << " MCSDA searches in the log";
+      std::cout << "), " << options.camera << " camera; " << seconds << " s, "
                 << frames / std::max(seconds, 1e-9) << " frames/s\n";
       return 0;
     });

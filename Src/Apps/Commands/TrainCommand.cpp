@@ -28,7 +28,8 @@ namespace
     "Usage: mcsda train [--demonstrations FILE] [--work DIR] [--policies DIR] [--save LIST]\n"
     "                   [--iterations N] [--simulations K] [--horizon H] [--steps T]\n"
     "                   [--backend simplified|full] [--seed S] [--threads T]\n"
-    "                   [--parameters FILE] [--config DIR] [--fresh] [--quiet]\n\n"
+    "                   [--log DIR] [--log-every N] [--parameters FILE] [--config DIR]\n"
+    "                   [--fresh] [--quiet]\n\n"
     "Monte Carlo Search with Data Aggregation (Algorithm 1 of the paper): learns the imitation policy\n"
     "from the demonstrations (iteration 0), then in each of N iterations plays a roll-in of T decision\n"
     "steps with the current policy (the learner team against the expert team), evaluates every feasible\n"
@@ -48,6 +49,10 @@ namespace
     "  --seed S          default 1; the same seed and inputs give the same policy\n"
     "  --threads T       rollouts run on T threads (default 2); the result does not depend on it\n"
     "  --parameters FILE default CONFIG/Learning/mcsda.cfg\n"
+    "  --log DIR         record roll-ins as match logs DIR/iteration<i>.log with the Monte Carlo\n"
+    "                    search of every labelled step (each action's value and its K rollouts);\n"
+    "                    mcsda render shows them; the training is the same with or without\n"
+    "  --log-every N     record iterations 1, 1+N, 1+2N, ... (default 1: all)\n"
     "Ctrl-C stops after the current iteration's checkpoint (exit code 130); run the same command\n"
     "again to resume. Exit code 2 for bad input (file:line or byte-offset messages).\n";
 
@@ -85,7 +90,8 @@ namespace
       std::cout << usage;
       return 0;
     }
-    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parametersFile;
+    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parametersFile, logs;
+    long long logEvery = 1;
     std::set<int> save = {0, 100, 200, 300, 400, 500};
     long long iterations = -1, simulations = -1, horizon = -1, steps = -1, seed = 1, threads = 2;
     std::string backend;
@@ -112,6 +118,10 @@ namespace
         seed = n;
       else if(option == "--threads" && CommandLine::parseInteger(value, n) && n >= 1 && n <= 64)
         threads = n;
+      else if(option == "--log-every" && CommandLine::parseInteger(value, n) && n >= 1)
+        logEvery = n;
+      else if(option == "--log" && !value.empty())
+        logs = value;
       else if(option == "--backend" && (value == "simplified" || value == "full"))
         backend = value;
       else if(option == "--save" && parseList(value, save))
@@ -171,14 +181,15 @@ namespace
         std::cerr << "mcsda train: no scenario '" << missing << "' in " << configDirectory << "/Scenarios\n";
         return CommandLine::badInput;
       }
-      for(const std::string& folder : {work, policies})
-        if(mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
+      for(const std::string& folder : {work, policies, logs})
+        if(!folder.empty() && mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
         {
           std::cerr << "mcsda train: cannot create the folder " << folder << "\n";
           return 1;
         }
 
-      const SimModel model = SimModel::build(SceneLoader::load(configDirectory + "/Scenes/Game5vs5.ros2"), configDirectory);
+      const std::string sceneFile = configDirectory + "/Scenes/Game5vs5.ros2";
+      const SimModel model = SimModel::build(SceneLoader::load(sceneFile), configDirectory);
       std::unique_ptr<MCSDATrainer> created;
       try
       {
@@ -242,9 +253,19 @@ namespace
       const auto start = std::chrono::steady_clock::now();
       const int first = trainer.iteration();
       const bool terminal = isatty(STDERR_FILENO);
+      int logged = 0;
       while(trainer.iteration() < parameters.iterations && !interrupted)
       {
-        trainer.iterate();
+        const int next = trainer.iteration() + 1;
+        if(!logs.empty() && (next - 1) % logEvery == 0)
+        {
+          const MCSDATrainer::RollInLog log = {logs + "/iteration" + std::to_string(next) + ".log", sceneFile,
+            "mcsda train: roll-in of iteration " + std::to_string(next) + ", seed " + std::to_string(seed)};
+          trainer.iterate(&log);
+          ++logged;
+        }
+        else
+          trainer.iterate();
         savePolicy(trainer);
         TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
         const int done = trainer.iteration() - first, left = parameters.iterations - trainer.iteration();
@@ -274,6 +295,8 @@ namespace
       for(const int iteration : save)
         if(iteration <= trainer.iteration())
           std::printf(", %s/%s", policies.c_str(), policyName(iteration).c_str());
+      if(logged)
+        std::printf(", %d roll-in logs in %s", logged, logs.c_str());
       std::printf("\n");
       return 0;
     });

@@ -42,7 +42,7 @@ void FullSimulatorRollout::command(WorldState& world, int learner, int team, Def
   world.robots[learner].command = MotionRequestTranslator::translate(model, request, pose);
 }
 
-float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, WorldState* end) const
+float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, WorldState* end, RolloutTrace* trace) const
 {
   WorldState world = start.world;
   world.random.reseed(random.next());
@@ -53,6 +53,8 @@ float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::A
   const float diagonal = model.fieldDiagonal();
   const unsigned frame = 1000u / static_cast<unsigned>(model.match.behaviorRate);
   float value = 0.f;
+  if(trace)
+    trace->add(world.robots[start.learner].pose.translation, world.ball.position);
   for(int h = 0; h < parameters.horizon; ++h)
   {
     const DefenderAction::Action action = h == 0 ? first : policy.decide(features(world, start.learner, start.team));
@@ -71,8 +73,12 @@ float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::A
       SimWorld::step(model, world);
     }
     value += defenderReward(world.robots[start.learner].pose.translation, world.ball.position, diagonal);
+    if(trace)
+      trace->add(world.robots[start.learner].pose.translation, world.ball.position);
   }
   if(end)
     *end = world;
+  if(trace)
+    trace->value = value;
   return value;
 }

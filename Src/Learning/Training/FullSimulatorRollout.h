@@ -16,6 +16,7 @@
 #include "MCSDAParameters.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "RolloutStart.h"
+#include "RolloutTrace.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/SimRandom.h"
 
@@ -24,8 +25,8 @@ class FullSimulatorRollout
 public:
   FullSimulatorRollout(const SimModel& model, const MCSDAParameters& parameters);
 
-  /** One rollout: the summed reward of H steps; the world at its end goes to `end` if given. */
-  float rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, WorldState* end = nullptr) const;
+  /** One rollout: the summed reward of H steps; the world at its end goes to `end`, its course to `trace` if given. */
+  float rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, WorldState* end = nullptr, RolloutTrace* trace = nullptr) const;
 
   /** The learner's true features in a world state. */
   static DefenderFeatures features(const WorldState& world, int learner, int team);

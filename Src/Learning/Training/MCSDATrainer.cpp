@@ -3,6 +3,7 @@
  */
 
 #include "MCSDATrainer.h"
+#include "SearchRecord.h"
 #include "Simulation/Match/MatchLogCrc.h"
 #include "Tools/Streams/OutStreams.h"
 #include <algorithm>
@@ -79,7 +80,7 @@ void MCSDATrainer::resume(const TrainerCheckpoint& checkpoint)
   state = checkpoint;
 }
 
-void MCSDATrainer::iterate()
+void MCSDATrainer::iterate(const RollInLog* log)
 {
   const int iteration = state.iteration + 1;
   const auto start = std::chrono::steady_clock::now();
@@ -87,11 +88,27 @@ void MCSDATrainer::iterate()
   // The next iteration's match does not depend on this iteration's policy: build it meanwhile.
   nextMatch = std::async(std::launch::async, [this, seed = state.seed, iteration] { return rollIn.prepare(seed, iteration + 1); });
   nextMatchIteration = iteration + 1;
-  states = rollIn.play(state.policy, state.seed, iteration, *match);
-  match.reset();
+  std::unique_ptr<MatchRecorder> recorder;
+  if(log)
+  {
+    MatchLogHeader header = MatchRecorder::header(*match, log->created);
+    header.scene = log->scene;
+    recorder = std::make_unique<MatchRecorder>(log->path, header, *match);
+  }
+  states = rollIn.play(state.policy, state.seed, iteration, *match, recorder.get());
   const auto rolledIn = std::chrono::steady_clock::now();
-  values = evaluator.evaluate(states, state.policy, state.seed, iteration);
+  values = evaluator.evaluate(states, state.policy, state.seed, iteration, recorder != nullptr);
   const auto evaluated = std::chrono::steady_clock::now();
+  if(recorder)
+  {
+    for(std::size_t i = 0; i < states.size(); ++i)
+      recorder->record(searchRecord(states[i], values[i], iteration));
+    recorder->close(*match);
+    for(ActionValues& value : values)
+      for(std::vector<RolloutTrace>& traces : value.traces)
+        traces.clear();
+  }
+  match.reset();
   timing.rollIn += std::chrono::duration<double>(rolledIn - start).count();
   timing.rollouts += std::chrono::duration<double>(evaluated - rolledIn).count();
   float sum = 0.f;

@@ -32,8 +32,20 @@ public:
   /** Goes on from a checkpoint. Throws std::runtime_error if it was made with other parameters or seed. */
   void resume(const TrainerCheckpoint& checkpoint);
 
-  /** One iteration of Algorithm 1. */
-  void iterate();
+  /** Where an iteration's roll-in is recorded: a match log with the Monte Carlo search of every labelled state. */
+  struct RollInLog
+  {
+    std::string path;
+    std::string scene; /**< The scene file the model was built from (for the log's header, so that it can be rendered). */
+    std::string created; /**< Free text for the log's header. */
+  };
+
+  /**
+   * One iteration of Algorithm 1. With a log, its roll-in is recorded there with the searches
+   * (the training goes on exactly as without); a log that cannot be written throws
+   * std::runtime_error and leaves the iteration undone.
+   */
+  void iterate(const RollInLog* log = nullptr);
 
   int iteration() const { return state.iteration; }
   const DefenderPolicy& policy() const { return state.policy; }

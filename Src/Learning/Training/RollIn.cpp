@@ -7,6 +7,7 @@
 #include "RolloutEvaluator.h"
 #include "Simulation/Match/Match.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
+#include <algorithm>
 #include <stdexcept>
 
 RollIn::RollIn(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters) : model(model), configDirectory(configDirectory), parameters(parameters)
@@ -29,7 +30,7 @@ std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64
   return play(policy, seed, iteration, *match);
 }
 
-std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64_t seed, int iteration, Match& match) const
+std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64_t seed, int iteration, Match& match, MatchRecorder* recorder) const
 {
   constexpr int learnerTeam = 0;
   const int learner = model.robotIndex(learnerTeam, model.match.defenderNumber);
@@ -46,13 +47,23 @@ std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64
   std::vector<RolloutStart> states;
   while(static_cast<int>(states.size()) < parameters.rollInSteps && match.statistics().playingTime() < giveUp && match.step())
   {
+    if(recorder)
+      recorder->record(match);
     if(decision.timeWhenDecided == lastDecision)
       continue;
     lastDecision = decision.timeWhenDecided;
     const WorldState& world = match.state();
     if(match.statistics().playingTime() < warmUp || world.game.state != STATE_PLAYING || world.robots[learner].phase == SimRobotState::offField)
       continue;
-    states.push_back({world, learner, learnerTeam, decision.features});
+    states.push_back({world, learner, learnerTeam, decision.features, decision.chosenAction});
+  }
+  // A recording goes on for the horizon of the last decision, so that a replay shows what followed
+  // it; the states are taken, so this changes nothing else.
+  if(recorder)
+  {
+    const unsigned end = match.state().time + static_cast<unsigned>(std::max(0, parameters.horizon * parameters.decisionPeriod));
+    while(match.state().time < end && match.step())
+      recorder->record(match);
   }
   return states;
 }

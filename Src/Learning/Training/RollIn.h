@@ -14,6 +14,7 @@
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "RolloutStart.h"
 #include "Simulation/Match/Match.h"
+#include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/World/SimModel.h"
 #include <cstdint>
 #include <memory>
@@ -28,8 +29,11 @@ public:
   /** The states of iteration `iteration`'s roll-in (fewer than T if maxRollInTime runs out). */
   std::vector<RolloutStart> play(const DefenderPolicy& policy, std::uint64_t seed, int iteration) const;
 
-  /** The same, in a match built beforehand by prepare() for this seed and iteration. */
-  std::vector<RolloutStart> play(const DefenderPolicy& policy, std::uint64_t seed, int iteration, Match& match) const;
+  /**
+   * The same, in a match built beforehand by prepare() for this seed and iteration. Every step goes
+   * to the recorder if given, and the match then goes on for H decision periods after the last state.
+   */
+  std::vector<RolloutStart> play(const DefenderPolicy& policy, std::uint64_t seed, int iteration, Match& match, MatchRecorder* recorder = nullptr) const;
 
   /**
    * Builds the match of an iteration's roll-in. It does not depend on the policy, so the

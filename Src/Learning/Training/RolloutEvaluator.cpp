@@ -45,7 +45,7 @@ std::vector<DefenderAction::Action> RolloutEvaluator::actionsToEvaluate(const Ro
   return actions;
 }
 
-std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration) const
+std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration, bool trace) const
 {
   struct Task
   {
@@ -62,12 +62,15 @@ std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutSt
   const SimplifiedForwardModel simplified(model, parameters);
   const FullSimulatorRollout full(model, parameters);
   std::vector<float> returns(tasks.size(), 0.f);
+  std::vector<RolloutTrace> traces(trace ? tasks.size() : 0);
   MatchSeries::runInParallel(tasks.size(), threads, [&](std::size_t i) {
     const Task& task = tasks[i];
     // Common random numbers: simulation k of every action draws from the same stream.
     SimRandom random(streamSeed(seed, 2, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(task.state), static_cast<std::uint64_t>(task.simulation)));
     const RolloutStart& start = states[task.state];
-    returns[i] = parameters.backend == MCSDAParameters::fullSimulator ? full.rollout(start, task.action, policy, random) : simplified.rollout(start, task.action, policy, random);
+    RolloutTrace* course = trace ? &traces[i] : nullptr;
+    returns[i] = parameters.backend == MCSDAParameters::fullSimulator ? full.rollout(start, task.action, policy, random, nullptr, course)
+                                                                      : simplified.rollout(start, task.action, policy, random, nullptr, course);
   });
 
   std::vector<ActionValues> result(states.size());
@@ -77,6 +80,8 @@ std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutSt
   {
     float& value = result[tasks[i].state].values[tasks[i].action];
     value = (std::isnan(value) ? 0.f : value) + returns[i] / static_cast<float>(parameters.simulations);
+    if(trace)
+      result[tasks[i].state].traces[tasks[i].action].push_back(std::move(traces[i]));
   }
   for(ActionValues& values : result)
   {

@@ -16,6 +16,7 @@
 #include "MCSDAParameters.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "RolloutStart.h"
+#include "RolloutTrace.h"
 #include "Simulation/World/SimModel.h"
 #include <array>
 #include <cstdint>
@@ -28,6 +29,8 @@ struct ActionValues
   std::array<float, DefenderAction::numOfActions> values;
   DefenderAction::Action best = DefenderAction::stand;
   float bestValue = 0.f;
+  /** The K rollouts' courses per evaluated action, in the order of their simulations; only when traced. */
+  std::array<std::vector<RolloutTrace>, DefenderAction::numOfActions> traces;
 };
 
 class RolloutEvaluator
@@ -35,8 +38,8 @@ class RolloutEvaluator
 public:
   RolloutEvaluator(const SimModel& model, const MCSDAParameters& parameters, int threads);
 
-  /** Labels the states of iteration `iteration` with rollouts of `policy`. */
-  std::vector<ActionValues> evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration) const;
+  /** Labels the states of iteration `iteration` with rollouts of `policy`; with trace, keeps every rollout's course (the values stay the same). */
+  std::vector<ActionValues> evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration, bool trace = false) const;
 
   /** The actions evaluated in a state (feasible, sub-sampled). */
   std::vector<DefenderAction::Action> actionsToEvaluate(const RolloutStart& state, std::uint64_t seed, int iteration, int index) const;

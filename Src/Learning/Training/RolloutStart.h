@@ -7,6 +7,7 @@
 
 #pragma once
 
+#include "Representations/BehaviorControl/DefenderAction.h"
 #include "Representations/BehaviorControl/DefenderFeatures.h"
 #include "Simulation/World/WorldState.h"
 
@@ -16,4 +17,5 @@ struct RolloutStart
   int learner = -1; /**< The learner's robot index. */
   int team = 0; /**< Its team: its own field frame is the features' frame. */
   DefenderFeatures features; /**< What it perceived. */
+  DefenderAction::Action policyAction = DefenderAction::stand; /**< What the current policy chose. */
 };

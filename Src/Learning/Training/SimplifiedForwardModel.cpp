@@ -94,19 +94,26 @@ void SimplifiedForwardModel::step(State& state, DefenderAction::Action action, S
   }
 }
 
-float SimplifiedForwardModel::rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, State* end) const
+float SimplifiedForwardModel::rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, State* end, RolloutTrace* trace) const
 {
+  const Pose2f ownToWorld = SimModel::teamToWorld(start.team);
   State state = initialState(start);
   state.ball += Vector2f(random.normal(parameters.ballPositionNoise), random.normal(parameters.ballPositionNoise));
   state.ballVelocity += Vector2f(random.normal(parameters.ballVelocityNoise), random.normal(parameters.ballVelocityNoise));
   const float diagonal = model.fieldDiagonal();
   float value = 0.f;
+  if(trace)
+    trace->add(ownToWorld * state.learner, ownToWorld * state.ball);
   for(int h = 0; h < parameters.horizon; ++h)
   {
     step(state, h == 0 ? first : policy.decide(features(state)), random);
     value += defenderReward(state.learner, state.ball, diagonal);
+    if(trace)
+      trace->add(ownToWorld * state.learner, ownToWorld * state.ball);
   }
   if(end)
     *end = state;
+  if(trace)
+    trace->value = value;
   return value;
 }

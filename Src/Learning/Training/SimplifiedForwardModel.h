@@ -20,6 +20,7 @@
 #include "MCSDAParameters.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "RolloutStart.h"
+#include "RolloutTrace.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/SimRandom.h"
 #include <vector>
@@ -40,8 +41,8 @@ public:
   /** The model's state for a roll-in state, without noise (in the learner's own frame). */
   State initialState(const RolloutStart& start) const;
 
-  /** One rollout: the summed reward of H steps; the state at its end goes to `end` if given. */
-  float rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, State* end = nullptr) const;
+  /** One rollout: the summed reward of H steps; the state at its end goes to `end`, its course to `trace` if given. */
+  float rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, State* end = nullptr, RolloutTrace* trace = nullptr) const;
 
   /** Advances the state by one decision period with the learner doing `action`. */
   void step(State& state, DefenderAction::Action action, SimRandom& random) const;

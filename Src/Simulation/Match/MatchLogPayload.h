@@ -33,6 +33,8 @@ namespace MatchLogPayload
   void append(std::vector<unsigned char>& out, const MatchLogFrame& frame);
   void append(std::vector<unsigned char>& out, const MatchLogEvent& event);
   void append(std::vector<unsigned char>& out, const MatchLogEnd& end);
+  /** Also throws std::invalid_argument for a search the format does not describe (no actions, actions out of order, a best action not evaluated, ...). */
+  void append(std::vector<unsigned char>& out, const MatchLogSearch& search);
 
   /** Decode a payload of size bytes; throws Error if it is malformed. */
   void decode(const unsigned char* data, std::size_t size, MatchLogHeader& header);
@@ -40,4 +42,6 @@ namespace MatchLogPayload
   void decode(const unsigned char* data, std::size_t size, std::size_t robots, MatchLogFrame& frame);
   void decode(const unsigned char* data, std::size_t size, MatchLogEvent& event);
   void decode(const unsigned char* data, std::size_t size, MatchLogEnd& end);
+  /** robots: the number of robots the header names (the learner must be one of them). */
+  void decode(const unsigned char* data, std::size_t size, std::size_t robots, MatchLogSearch& search);
 }

@@ -31,6 +31,8 @@ namespace
         return "event";
       case MatchLogFormat::endRecord:
         return "end";
+      case MatchLogFormat::searchRecord:
+        return "search";
       default:
         return "type " + std::to_string(type);
     }
@@ -77,8 +79,10 @@ MatchLog MatchLogReader::read(const std::string& path)
   for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
     if(type == MatchLogFormat::frameRecord)
       log.frames.push_back(reader.frame());
-    else
+    else if(type == MatchLogFormat::eventRecord)
       log.events.push_back(reader.event());
+    else
+      log.searches.push_back(reader.search());
   log.end = reader.end();
   return log;
 }
@@ -101,6 +105,9 @@ MatchLogFormat::RecordType MatchLogReader::next()
         decode(theEvent);
         ++events;
         return MatchLogFormat::eventRecord;
+      case MatchLogFormat::searchRecord:
+        decode(theHeader.robots.size(), theSearch);
+        return MatchLogFormat::searchRecord;
       case MatchLogFormat::endRecord:
         decode(theEnd);
         if(theEnd.frames != frames || theEnd.events != events)

@@ -23,6 +23,7 @@ struct MatchLog
   MatchLogHeader header;
   std::vector<MatchLogFrame> frames;
   std::vector<MatchLogEvent> events; /**< In the order written */
+  std::vector<MatchLogSearch> searches; /**< In the order written */
   MatchLogEnd end;
 };
 
@@ -38,7 +39,7 @@ public:
   const MatchLogHeader& header() const { return theHeader; }
 
   /**
-   * Reads up to the next frame, event or end record (skipping records of unknown types) and
+   * Reads up to the next frame, event, search or end record (skipping records of unknown types) and
    * returns its type. After the end record, which is checked to be the last thing in the file,
    * it returns endRecord again. Throws MatchLogError.
    */
@@ -46,6 +47,7 @@ public:
 
   const MatchLogFrame& frame() const { return theFrame; } /**< The last frame read */
   const MatchLogEvent& event() const { return theEvent; } /**< The last event read */
+  const MatchLogSearch& search() const { return theSearch; } /**< The last search read */
   const MatchLogEnd& end() const { return theEnd; } /**< Once next() has returned endRecord */
   std::uint64_t fileSize() const { return size; }
   std::size_t skippedRecords() const { return skipped; }
@@ -78,6 +80,7 @@ private:
   MatchLogHeader theHeader;
   MatchLogFrame theFrame;
   MatchLogEvent theEvent;
+  MatchLogSearch theSearch;
   MatchLogEnd theEnd;
   std::uint64_t frames = 0;
   std::uint64_t events = 0;

@@ -69,6 +69,17 @@ void MatchLogWriter::write(const MatchLogEvent& event)
     flush();
 }
 
+void MatchLogWriter::write(const MatchLogSearch& search)
+{
+  checkWritable();
+  if(search.robot >= robots)
+    throw std::invalid_argument(finalPath + ": a search of robot index " + std::to_string(search.robot) + ", the header names " + std::to_string(robots) + " robots");
+  append(MatchLogFormat::searchRecord, search);
+  ++searchCount;
+  if(buffer.size() >= MatchLogFormat::flushSize)
+    flush();
+}
+
 void MatchLogWriter::close(std::uint32_t time, const std::uint8_t score[2])
 {
   checkWritable();

@@ -38,6 +38,8 @@ public:
    */
   void write(const MatchLogFrame& frame);
   void write(const MatchLogEvent& event);
+  /** A search's learner must be one of the header's robots. */
+  void write(const MatchLogSearch& search);
 
   /**
    * Writes the end record (the counts of frames and events, the final time and score), flushes,
@@ -49,6 +51,7 @@ public:
   const std::string& partPath() const { return temporaryPath; }
   std::uint32_t frames() const { return frameCount; }
   std::uint32_t events() const { return eventCount; }
+  std::uint32_t searches() const { return searchCount; }
   bool closed() const { return isClosed; }
 
 private:
@@ -71,6 +74,7 @@ private:
   std::vector<unsigned char> buffer;
   std::uint32_t frameCount = 0;
   std::uint32_t eventCount = 0;
+  std::uint32_t searchCount = 0;
   bool isClosed = false;
   bool failed = false;
 };

@@ -9,6 +9,11 @@ MatchRecorder::MatchRecorder(const std::string& path, const Match& match, const 
   writer.write(frame(match));
 }
 
+MatchRecorder::MatchRecorder(const std::string& path, const MatchLogHeader& header, const Match& match) : writer(path, header)
+{
+  writer.write(frame(match));
+}
+
 MatchLogHeader MatchRecorder::header(const Match& match, const std::string& created)
 {
   const SimModel& model = match.model();

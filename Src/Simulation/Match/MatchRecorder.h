@@ -4,7 +4,7 @@
  * Writes a match log while a match is played: the header from the match's setup, after each
  * step its events, and after each step that began with a behaviour frame one frame (the game,
  * the ball, every robot's true pose, phase, penalty, requested motion, activity, MCSDA action
- * and the deepest card it played). Closing writes the end record and moves the log to its name.
+ * and the deepest card it played), and the MCSDA searches it is given. Closing writes the end record and moves the log to its name.
  */
 
 #pragma once
@@ -20,8 +20,14 @@ public:
   /** Starts the log (at path + ".part"); created is free text for the header (e.g. the command line). */
   MatchRecorder(const std::string& path, const Match& match, const std::string& created);
 
+  /** The same with a header made beforehand (e.g. naming the scene file of a match built on a loaded model). */
+  MatchRecorder(const std::string& path, const MatchLogHeader& header, const Match& match);
+
   /** Records what the last Match::step() did. */
   void record(const Match& match);
+
+  /** Adds the Monte Carlo search of an MCSDA decision (anywhere before close()). */
+  void record(const MatchLogSearch& search) { writer.write(search); }
 
   /** Ends the log and gives it its name. Without close(), nothing is left under the name. */
   void close(const Match& match);

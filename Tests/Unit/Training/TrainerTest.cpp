@@ -114,8 +114,12 @@ TEST(MCSDATrainerTest, IterationsAggregateTLabelsAndRetrain)
       EXPECT_EQ(label.action, trainer.lastValues()[s].best);
       EXPECT_EQ(label.features.robot, trainer.lastStates()[s].features.robot);
       FOREACH_ENUM(DefenderAction::Action, action)
-      if(!std::isnan(trainer.lastValues()[s].values[action]))
-        EXPECT_LE(trainer.lastValues()[s].values[action], trainer.lastValues()[s].bestValue);
+      {
+        if(!std::isnan(trainer.lastValues()[s].values[action]))
+        {
+          EXPECT_LE(trainer.lastValues()[s].values[action], trainer.lastValues()[s].bestValue);
+        }
+      }
     }
   }
   ASSERT_EQ(trainer.checkpoint().meanValues.size(), 3u);
