@@ -6,18 +6,12 @@
 # Usage: browserPlayback.sh MCSDA CONFIG_DIR WORK_DIR
 set -euo pipefail
 
-MCSDA="$1"
-CONFIG="$2"
-WORK="$3"
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-fail() { echo "FAILED: $*" >&2; exit 1; }
+source "$HERE/scriptSupport.sh"
 CHROMIUM="$(command -v chromium-headless-shell || command -v chromium || true)"
 [ -n "$CHROMIUM" ] || fail "no chromium-headless-shell (Make/setup installs it)"
 command -v node > /dev/null || fail "no node (Make/setup installs nodejs)"
 
-rm -rf "$WORK"
-mkdir -p "$WORK"
-cd "$WORK"
 "$MCSDA" match --duration 10 --home MCSDA --away DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
 # 3 s at 30 fps: 91 frames.
 "$MCSDA" render match.log --from 4 --to 7 --size 640x360 --out replay.mp4 --quiet > /dev/null

@@ -6,14 +6,9 @@
 # Usage: renderReplay.sh MCSDA CONFIG_DIR WORK_DIR
 set -euo pipefail
 
-MCSDA="$1"
-CONFIG="$2"
-WORK="$3"
-fail() { echo "FAILED: $*" >&2; exit 1; }
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$HERE/scriptSupport.sh"
 
-rm -rf "$WORK"
-mkdir -p "$WORK"
-cd "$WORK"
 "$MCSDA" match --duration 20 --home MCSDA --away DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
 
 # 2 s at 30 fps from 5 s: 61 frames.
@@ -33,17 +28,6 @@ ls -a | grep -q partial && fail "a temporary file is left"
 [ "$(ffprobe -v error -show_entries stream=width,height -of csv=p=0 still.png)" = "400,300" ] || fail "still size"
 "$MCSDA" render match.log --png 6 --camera robot2 --size 320x240 --out robot.png > /dev/null || fail "robot camera"
 
-expect() # EXIT-CODE MESSAGE-PATTERN COMMAND...
-{
-  local code="$1" pattern="$2"
-  shift 2
-  set +e
-  "$@" > out.txt 2> err.txt
-  local got=$?
-  set -e
-  [ "$got" = "$code" ] || fail "'$*' exited with $got, not $code: $(cat err.txt)"
-  grep -q -- "$pattern" err.txt || fail "'$*' said '$(cat err.txt)', not '$pattern'"
-}
 expect 2 "missing.log: byte 0: cannot open" "$MCSDA" render missing.log --out a.mp4
 head -c 2000 match.log > cut.log
 expect 2 "cut.log: byte" "$MCSDA" render cut.log --out a.mp4

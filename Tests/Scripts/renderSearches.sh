@@ -6,14 +6,9 @@
 # Usage: renderSearches.sh MCSDA CONFIG_DIR WORK_DIR
 set -euo pipefail
 
-MCSDA="$1"
-CONFIG="$2"
-WORK="$3"
-fail() { echo "FAILED: $*" >&2; exit 1; }
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$HERE/scriptSupport.sh"
 
-rm -rf "$WORK"
-mkdir -p "$WORK"
-cd "$WORK"
 "$MCSDA" collect --matches 1 --duration 300 --out demos.dat --config "$CONFIG" --quiet > /dev/null
 "$MCSDA" train --demonstrations demos.dat --work training --policies training --save 0 --iterations 3 \
   --simulations 4 --steps 6 --log logs --log-every 2 --config "$CONFIG" --quiet > train.txt
@@ -39,17 +34,6 @@ frames="$(ffprobe -v error -count_frames -select_streams v:0 -show_entries strea
 [ "$frames" = "$expected" ] || fail "$frames frames decoded, not $expected"
 "$MCSDA" render logs/iteration3.log --png "$first" --camera top --size 640x360 --out search.png > /dev/null || fail "a still of a search"
 
-expect() # EXIT-CODE MESSAGE-PATTERN COMMAND...
-{
-  local code="$1" pattern="$2"
-  shift 2
-  set +e
-  "$@" > out.txt 2> err.txt
-  local got=$?
-  set -e
-  [ "$got" = "$code" ] || fail "'$*' exited with $got, not $code: $(cat err.txt)"
-  grep -q -- "$pattern" err.txt || fail "'$*' said '$(cat err.txt)', not '$pattern'"
-}
 "$MCSDA" match --duration 5 --log plain.log --config "$CONFIG" --quiet > /dev/null
 expect 2 "plain.log: --searches, but the log holds no MCSDA searches" "$MCSDA" render plain.log --searches --out none.mp4
 expect 1 "cannot create the folder /proc/logs" "$MCSDA" train --demonstrations demos.dat --work training2 --policies training2 --iterations 1 \

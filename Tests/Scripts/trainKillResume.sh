@@ -4,14 +4,8 @@
 # Usage: trainKillResume.sh MCSDA CONFIG_DIR WORK_DIR
 set -euo pipefail
 
-MCSDA="$1"
-CONFIG="$2"
-WORK="$3"
-fail() { echo "FAILED: $*" >&2; exit 1; }
-
-rm -rf "$WORK"
-mkdir -p "$WORK"
-cd "$WORK"
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$HERE/scriptSupport.sh"
 "$MCSDA" collect --matches 1 --duration 300 --out demos.dat --config "$CONFIG" --quiet > /dev/null
 # Runs in a subshell of its own (exec), so that signals reach mcsda itself.
 train() # WORK-DIR [more options]

@@ -5,43 +5,18 @@
  * of an MCSDA decision written, read back, refused when malformed, and counted by mcsda log info.
  */
 
-#include "Apps/Commands/CommandLine.h"
-#include "Simulation/Match/MatchLogCrc.h"
+#include "MatchLogTestSupport.h"
 #include "Simulation/Match/MatchLogError.h"
-#include "Simulation/Match/MatchLogFormat.h"
-#include "Simulation/Match/MatchLogPayload.h"
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Match/MatchLogWriter.h"
 #include <gtest/gtest.h>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
-#include <unistd.h>
+
+using namespace MatchLogTestSupport;
 
 namespace
 {
-  namespace fs = std::filesystem;
-  using Bytes = std::string;
-
-  class SearchFiles
-  {
-  public:
-    SearchFiles()
-    {
-      const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
-      folder = fs::temp_directory_path() / ("mcsdaSearchTest_" + std::to_string(::getpid()) + "_" + test->name());
-      fs::remove_all(folder);
-      fs::create_directories(folder);
-    }
-    ~SearchFiles() { fs::remove_all(folder); }
-    std::string path(const std::string& name) const { return (folder / name).string(); }
-    fs::path folder;
-  };
-
-  void writeBytes(const std::string& path, const Bytes& bytes) { std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes; }
-
   MatchLogHeader header(int robots)
   {
     MatchLogHeader result;
@@ -125,28 +100,11 @@ namespace
     }
   }
 
-  Bytes u32(std::uint32_t value) { return Bytes(reinterpret_cast<const char*>(&value), 4); }
-
-  Bytes makeRecord(std::uint8_t type, const Bytes& payload)
-  {
-    Bytes record = Bytes(1, static_cast<char>(type)) + u32(static_cast<std::uint32_t>(payload.size())) + payload;
-    return record + u32(MatchLogCrc::compute(record.data(), record.size()));
-  }
-
-  template<typename T> Bytes payloadOf(const T& data)
-  {
-    std::vector<unsigned char> out;
-    MatchLogPayload::append(out, data);
-    return Bytes(out.begin(), out.end());
-  }
-
   /** A whole log: header, one frame, the given records, the end record. */
   Bytes logWith(const Bytes& records, int robots = 2)
   {
-    MatchLogEnd end;
-    end.frames = 1;
-    return Bytes(MatchLogFormat::magic, 8) + u32(MatchLogFormat::version) + makeRecord(MatchLogFormat::headerRecord, payloadOf(header(robots))) +
-      makeRecord(MatchLogFormat::frameRecord, payloadOf(frame(0, robots))) + records + makeRecord(MatchLogFormat::endRecord, payloadOf(end));
+    return fileHeader() + makeRecord(MatchLogFormat::headerRecord, payloadOf(header(robots))) + makeRecord(MatchLogFormat::frameRecord, payloadOf(frame(0, robots))) + records +
+      endRecord(1, 0);
   }
 
   /** The message of reading a log that should fail. */
@@ -166,7 +124,7 @@ namespace
 
 TEST(MatchLogSearchTest, SearchesRoundTripBetweenFramesAndEvents)
 {
-  const SearchFiles files;
+  const MatchLogFiles files;
   const std::string path = files.path("search.log");
   const MatchLogSearch first = search(33, 5, 8, 4), second = search(66, 2, 1, 1);
   {
@@ -227,7 +185,7 @@ TEST(MatchLogSearchTest, BytesAreAsDocumented)
 
 TEST(MatchLogSearchTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
 {
-  const SearchFiles files;
+  const MatchLogFiles files;
   const std::string path = files.path("refused.log");
   MatchLogWriter writer(path, header(2));
   writer.write(frame(0, 2));
@@ -278,7 +236,7 @@ TEST(MatchLogSearchTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
 
 TEST(MatchLogSearchTest, MalformedSearchPayloadsAreNamed)
 {
-  const SearchFiles files;
+  const MatchLogFiles files;
   const std::string path = files.path("malformed.log");
   const Bytes good = payloadOf(search(0, 2, 1, 2));
   const auto message = [&](const Bytes& payload) {
@@ -305,19 +263,11 @@ TEST(MatchLogSearchTest, MalformedSearchPayloadsAreNamed)
 
 TEST(MatchLogSearchTest, LogInfoCountsTheSearches)
 {
-  const SearchFiles files;
+  const MatchLogFiles files;
   const std::string path = files.path("info.log");
   writeBytes(path, logWith(makeRecord(MatchLogFormat::searchRecord, payloadOf(search(1250, 5, 8, 4))) + makeRecord(MatchLogFormat::searchRecord, payloadOf(search(1750, 3, 8, 4)))));
-  for(const CommandLine::Command* command : CommandLine::commands())
-    if(!std::strcmp(command->name, "log"))
-    {
-      testing::internal::CaptureStdout();
-      const int result = command->run({"info", path});
-      const std::string out = testing::internal::GetCapturedStdout();
-      EXPECT_EQ(result, 0);
-      EXPECT_NE(out.find("MCSDA searches: 2 decisions at 1.25 s to 1.75 s (match time), 64 rollouts\n"), std::string::npos) << out;
-      EXPECT_EQ(out.find("skipped records"), std::string::npos) << out;
-      return;
-    }
-  ADD_FAILURE() << "no log command";
+  std::string out, err;
+  EXPECT_EQ(runLog({"info", path}, out, err), 0) << err;
+  EXPECT_NE(out.find("MCSDA searches: 2 decisions at 1.25 s to 1.75 s (match time), 64 rollouts\n"), std::string::npos) << out;
+  EXPECT_EQ(out.find("skipped records"), std::string::npos) << out;
 }

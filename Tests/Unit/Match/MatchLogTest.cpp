@@ -4,7 +4,7 @@
  * Tests of the match log file (Docs/MatchLog.md): writer, reader and mcsda log info.
  */
 
-#include "Apps/Commands/CommandLine.h"
+#include "MatchLogTestSupport.h"
 #include "Simulation/Match/MatchLogCrc.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogFormat.h"
@@ -22,39 +22,11 @@
 #include <sstream>
 #include <unistd.h>
 
+using namespace MatchLogTestSupport;
+
 namespace
 {
   namespace fs = std::filesystem;
-  using Bytes = std::string;
-
-  /** A fresh folder per test, removed afterwards. */
-  class MatchLogFiles
-  {
-  public:
-    MatchLogFiles()
-    {
-      const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
-      folder = fs::temp_directory_path() / ("mcsdaMatchLogTest_" + std::to_string(::getpid()) + "_" + test->test_suite_name() + "_" + test->name());
-      fs::remove_all(folder);
-      fs::create_directories(folder);
-    }
-    ~MatchLogFiles() { fs::remove_all(folder); }
-    std::string path(const std::string& name) const { return (folder / name).string(); }
-    fs::path folder;
-  };
-
-  Bytes readBytes(const std::string& path)
-  {
-    std::ifstream file(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << file.rdbuf();
-    return bytes.str();
-  }
-
-  void writeBytes(const std::string& path, const Bytes& bytes)
-  {
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-  }
 
   MatchLogHeader makeHeader(int robots)
   {
@@ -278,47 +250,6 @@ namespace
     return starts;
   }
 
-  Bytes u32(std::uint32_t value) { return Bytes(reinterpret_cast<const char*>(&value), 4); }
-
-  /** A record with a correct length and checksum around any payload. */
-  Bytes makeRecord(std::uint8_t type, const Bytes& payload)
-  {
-    Bytes record = Bytes(1, static_cast<char>(type)) + u32(static_cast<std::uint32_t>(payload.size())) + payload;
-    return record + u32(MatchLogCrc::compute(record.data(), record.size()));
-  }
-
-  template<typename T> Bytes payloadOf(const T& data)
-  {
-    std::vector<unsigned char> out;
-    MatchLogPayload::append(out, data);
-    return Bytes(out.begin(), out.end());
-  }
-
-  Bytes fileHeader(std::uint32_t version = MatchLogFormat::version) { return Bytes(MatchLogFormat::magic, 8) + u32(version); }
-
-  Bytes endRecord(std::uint32_t frames, std::uint32_t events)
-  {
-    MatchLogEnd end;
-    end.frames = frames;
-    end.events = events;
-    return makeRecord(MatchLogFormat::endRecord, payloadOf(end));
-  }
-
-  int runLog(const std::vector<std::string>& arguments, std::string& out, std::string& err)
-  {
-    for(const CommandLine::Command* command : CommandLine::commands())
-      if(!std::strcmp(command->name, "log"))
-      {
-        testing::internal::CaptureStdout();
-        testing::internal::CaptureStderr();
-        const int result = command->run(arguments);
-        out = testing::internal::GetCapturedStdout();
-        err = testing::internal::GetCapturedStderr();
-        return result;
-      }
-    ADD_FAILURE() << "no log command";
-    return -1;
-  }
 }
 
 TEST(MatchLogCrcTest, MatchesTheStandardCheckValue)
