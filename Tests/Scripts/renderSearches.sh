@@ -2,7 +2,8 @@
 # mcsda train --log records roll-ins with the Monte Carlo searches of their decisions (every
 # --log-every-th iteration), mcsda log info counts them, and mcsda render --searches renders the
 # span around them (slowed down with --speed) with the expected frame count; --searches on a log
-# without searches and an unwritable log folder are clear errors.
+# without searches and an unwritable log folder are clear errors. mcsda match --search records the
+# searches of a match's MCSDA decisions.
 # Usage: renderSearches.sh MCSDA CONFIG_DIR WORK_DIR
 set -euo pipefail
 
@@ -34,10 +35,17 @@ frames="$(ffprobe -v error -count_frames -select_streams v:0 -show_entries strea
 [ "$frames" = "$expected" ] || fail "$frames frames decoded, not $expected"
 "$MCSDA" render logs/iteration3.log --png "$first" --camera top --size 640x360 --out search.png > /dev/null || fail "a still of a search"
 
+# A match of the MCSDA defender with its decisions searched: the log holds them, the table counts them.
+"$MCSDA" match --duration 20 --home MCSDA --away DirectAttack --log searched.log --search --config "$CONFIG" --quiet > match.txt
+grep -q "MCSDA searches: [1-9][0-9]* decisions; the policy chose the search's best action in" match.txt || fail "match --search: $(cat match.txt)"
+"$MCSDA" log info searched.log | grep -q "the policy chose the best action: " || fail "log info shows no agreement: $("$MCSDA" log info searched.log)"
+"$MCSDA" render searched.log --searches --fps 2 --size 320x240 --out searched.mp4 --quiet > /dev/null || fail "rendering a searched match"
+
 "$MCSDA" match --duration 5 --log plain.log --config "$CONFIG" --quiet > /dev/null
 expect 2 "plain.log: --searches, but the log holds no MCSDA searches" "$MCSDA" render plain.log --searches --out none.mp4
 expect 1 "cannot create the folder /proc/logs" "$MCSDA" train --demonstrations demos.dat --work training2 --policies training2 --iterations 1 \
   --log /proc/logs --config "$CONFIG" --quiet
 expect 2 "bad option '--log-every 0'" "$MCSDA" train --demonstrations demos.dat --log-every 0
+expect 2 "--search needs --log or --video" "$MCSDA" match --duration 5 --search --config "$CONFIG" --quiet
 [ ! -e none.mp4 ] || fail "a video was written for bad input"
 echo "render searches: all checks passed"

@@ -71,7 +71,8 @@ namespace
     {
       MatchLogReader reader(arguments[1]);
       std::size_t counts[eventTypes] = {};
-      std::size_t otherEvents = 0, searches = 0, rollouts = 0;
+      std::size_t otherEvents = 0, searches = 0, rollouts = 0, agreed = 0, compared = 0;
+      double regret = 0.0;
       std::uint32_t firstSearch = 0, lastSearch = 0;
       for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
         if(type == MatchLogFormat::eventRecord)
@@ -81,8 +82,25 @@ namespace
           firstSearch = searches ? std::min(firstSearch, reader.search().time) : reader.search().time;
           lastSearch = std::max(lastSearch, reader.search().time);
           ++searches;
-          for(const MatchLogActionValue& action : reader.search().actions)
+          const MatchLogSearch& search = reader.search();
+          agreed += search.policyAction == search.best;
+          float best = 0.f, chosen = 0.f;
+          bool evaluated = false;
+          for(const MatchLogActionValue& action : search.actions)
+          {
             rollouts += action.rollouts.size();
+            best = action.action == search.best ? action.value : best;
+            if(action.action == search.policyAction)
+            {
+              chosen = action.value;
+              evaluated = true;
+            }
+          }
+          if(evaluated)
+          {
+            regret += best - chosen;
+            ++compared;
+          }
         }
       const MatchLogHeader& header = reader.header();
       const MatchLogEnd& end = reader.end();
@@ -102,7 +120,11 @@ namespace
       if(otherEvents)
         std::cout << "  other: " << otherEvents << "\n";
       if(searches)
+      {
         std::printf("MCSDA searches: %zu decisions at %.2f s to %.2f s (match time), %zu rollouts\n", searches, firstSearch / 1000.0, lastSearch / 1000.0, rollouts);
+        std::printf("  the policy chose the best action: %zu (%.1f %%); mean V(s,a*) - V(s,policy): %.4f\n", agreed, 100.0 * agreed / searches,
+          compared ? regret / compared : 0.0);
+      }
       if(reader.skippedRecords())
         std::cout << "skipped records of later format additions: " << reader.skippedRecords() << "\n";
       return 0;

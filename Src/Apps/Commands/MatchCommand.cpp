@@ -5,14 +5,17 @@
  */
 
 #include "CommandLine.h"
+#include "Learning/Training/DecisionSearch.h"
 #include "Platform/File.h"
 #include "Rendering/ReplayRenderer.h"
+#include "Rendering/SearchOverlay.h"
 #include "Rendering/VideoEncoder.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/Match/Match.h"
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/Match/MatchSeries.h"
+#include "Tools/Streams/InStreams.h"
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -26,7 +29,7 @@ namespace
   const char* const usage =
     "Usage: mcsda match [--scene FILE] [--seed N] [--duration S] [--home SCENARIO] [--away SCENARIO]\n"
     "                   [--log FILE] [--json FILE] [--video FILE [--camera C] [--video-size WxH]]\n"
-    "                   [--config DIR]\n"
+    "                   [--search] [--config DIR]\n"
     "                   [--oracle] [--quiet]\n"
     "                   [--matches N [--threads T]]\n\n"
     "Runs a whole game headless (two halves, referee, both teams' behaviour and simulated\n"
@@ -44,6 +47,9 @@ namespace
     "                     mcsda render does, one video frame per behaviour frame)\n"
     "  --camera C         its camera: broadcast (default), top or a robot's scene name\n"
     "  --video-size WxH   default 1280x720 (even numbers)\n"
+    "  --search           evaluate every decision of an MCSDA defender as the trainer does (each\n"
+    "                     feasible action by K rollouts of H steps, Config/Learning/mcsda.cfg) and\n"
+    "                     put the searches into the log and the video; the match stays the same\n"
     "  --config DIR       configuration folder (default ./Config, else the source tree's)\n"
     "  --oracle           ground-truth perception for every robot\n"
     "  --quiet            no progress line on stderr\n"
@@ -82,7 +88,7 @@ namespace
     MatchSetup setup;
     std::string config, logFile, jsonFile, videoFile, camera = "broadcast";
     int videoWidth = 1280, videoHeight = 720;
-    bool quiet = false;
+    bool quiet = false, search = false;
     long long duration = -1, matches = 1, threads = 2;
     for(std::size_t i = 0; i < arguments.size(); ++i)
     {
@@ -95,6 +101,11 @@ namespace
       if(option == "--oracle")
       {
         setup.oracle = 1;
+        continue;
+      }
+      if(option == "--search")
+      {
+        search = true;
         continue;
       }
       static const char* const withValue[] = {"--scene", "--seed", "--duration", "--matches", "--threads", "--home", "--away", "--log", "--json", "--video", "--camera", "--video-size", "--config"};
@@ -153,9 +164,14 @@ namespace
       std::cerr << "mcsda match: no scenario '" << missing << "' in " << setup.configDirectory << "/Scenarios\n";
       return CommandLine::badInput;
     }
-    if(matches > 1 && (!logFile.empty() || !jsonFile.empty() || !videoFile.empty()))
+    if(matches > 1 && (!logFile.empty() || !jsonFile.empty() || !videoFile.empty() || search))
     {
-      std::cerr << "mcsda match: --log, --json and --video are for a single match, not with --matches\n";
+      std::cerr << "mcsda match: --log, --json, --video and --search are for a single match, not with --matches\n";
+      return CommandLine::badInput;
+    }
+    if(search && logFile.empty() && videoFile.empty())
+    {
+      std::cerr << "mcsda match: --search needs --log or --video to put the searches into\n";
       return CommandLine::badInput;
     }
     return CommandLine::runLoading("mcsda match", [&]() -> int {
@@ -208,6 +224,22 @@ namespace
         encoder = std::make_unique<VideoEncoder>(videoFile, match.model().match.behaviorRate, options.width, options.height);
         encoder->push(renderer->render(MatchRecorder::frame(match), 0.f)); // the state before the first step, as the log's first frame
       }
+      std::unique_ptr<DecisionSearch> searcher;
+      std::vector<MatchLogSearch> shown; // the latest search, for the video
+      int agreed = 0;
+      if(search)
+      {
+        const std::string file = setup.configDirectory + "/Learning/mcsda.cfg";
+        InMapFile stream(file);
+        if(!stream.exists())
+        {
+          std::cerr << file << ": cannot read the search parameters\n";
+          return CommandLine::badInput;
+        }
+        MCSDAParameters parameters;
+        stream >> parameters;
+        searcher = std::make_unique<DecisionSearch>(match, parameters);
+      }
       interrupted = 0;
       const auto previous = std::signal(SIGINT, onInterrupt);
       unsigned nextProgress = 0;
@@ -216,8 +248,16 @@ namespace
         goesOn = match.step();
         if(recorder)
           recorder->record(match);
+        if(searcher)
+          for(const MatchLogSearch& decision : searcher->searchLastStep(match))
+          {
+            agreed += decision.policyAction == decision.best;
+            if(recorder)
+              recorder->record(decision);
+            shown = {decision};
+          }
         if(encoder && match.thoughtInLastStep())
-          encoder->push(renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate)));
+          encoder->push(renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate), SearchOverlay::at(shown, match.state().time)));
         if(!quiet && match.state().time >= nextProgress)
         {
           nextProgress = match.state().time + 30000;
@@ -243,6 +283,9 @@ namespace
       if(encoder)
         encoder->finish();
       std::cout << MatchReport::table(match);
+      if(searcher)
+        std::printf("\nMCSDA searches: %d decisions; the policy chose the search's best action in %d (%.1f %%)\n", searcher->decisions(), agreed,
+          100.0 * agreed / std::max(1, searcher->decisions()));
       std::cout << "\nsimulated " << match.state().time / 1000.0 << " s in " << seconds << " s wall (" << match.state().time / 1000.0 / std::max(seconds, 1e-9)
                 << "x real time)\n";
       if(!jsonFile.empty())

@@ -1,0 +1,35 @@
+/**
+ * @file Learning/Training/DecisionSearch.cpp
+ */
+
+#include "DecisionSearch.h"
+#include "SearchRecord.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+
+DecisionSearch::DecisionSearch(const Match& match, const MCSDAParameters& parameters, int threads) : parameters(parameters), evaluator(match.model(), this->parameters, threads), seed(RolloutEvaluator::streamSeed(match.setup().seed, 7)), lastDecision(match.model().robots.size(), 0u)
+{}
+
+std::vector<MatchLogSearch> DecisionSearch::searchLastStep(Match& match)
+{
+  std::vector<MatchLogSearch> searches;
+  if(!match.thoughtInLastStep())
+    return searches;
+  const WorldState& world = match.state();
+  for(int i = 0; i < world.robotCount; ++i)
+  {
+    SimulatedRobot& robot = match.robot(i);
+    const DefenderAction* decision = robot.defenderAction();
+    if(!decision || robot.behaviorStatus().activity != BehaviorStatus::mcsdaDefender || decision->timeWhenDecided == lastDecision[i])
+      continue;
+    lastDecision[i] = decision->timeWhenDecided;
+    if(world.game.state != STATE_PLAYING || world.robots[i].phase == SimRobotState::offField)
+      continue;
+    const DefenderPolicy& policy = robot.process().get<DefenderPolicy>("DefenderPolicy");
+    const std::vector<RolloutStart> state = {{world, i, match.model().robots[i].team, decision->features, decision->chosenAction}};
+    // Each decision draws from streams of its own: the number of decisions before it stands for the iteration.
+    const std::vector<ActionValues> values = evaluator.evaluate(state, policy, seed, searched++, true);
+    MatchLogSearch search = searchRecord(state[0], values[0], policy.iteration);
+    searches.push_back(search);
+  }
+  return searches;
+}
