@@ -9,6 +9,8 @@
 #include "Learning/Evaluation/PolicyEvaluation.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Simulation/Scene/SceneLoader.h"
+#include "Tools/Streams/InStreams.h"
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -18,7 +20,8 @@ namespace
 {
   const char* const usage =
     "Usage: mcsda evaluate POLICY... [--baseline FILE] [--matches N] [--seed S] [--learner SCENARIO]\n"
-    "                      [--opponent SCENARIO] [--duration S] [--threads T] [--config DIR] [--quiet]\n\n"
+    "                      [--opponent SCENARIO] [--duration S] [--threads T] [--search] [--config DIR]\n"
+    "                      [--quiet]\n\n"
     "Plays N matches (seeds S, S+1, ...) of the learner team (default MCSDA) against the expert team\n"
     "(default DirectAttack) for the baseline policy and for each POLICY, the defender of the learner\n"
     "team playing with that policy, and compares each POLICY with the baseline match by match:\n"
@@ -27,13 +30,18 @@ namespace
     "  --baseline FILE  default CONFIG/Policies/mcsdaImitation.cfg (the imitation policy)\n"
     "  --matches N      default 20            --seed S     default 1\n"
     "  --duration S     playing time per match in seconds (default referee.cfg's, 1200)\n"
-    "  --threads T      matches at once (default 2); results do not depend on it\n";
+    "  --threads T      matches at once (default 2); results do not depend on it\n"
+    "  --search         also search every decision of the defender as the trainer does (K rollouts\n"
+    "                   per feasible action, CONFIG/Learning/mcsda.cfg) and show how often the\n"
+    "                   policy chose the search's best action (column 'follows'); the matches stay\n"
+    "                   the same\n";
 
   struct Summary
   {
     MeanInterval reward, difference;
     double defenderInterceptions = 0.0, teamInterceptions = 0.0;
     int scored = 0, conceded = 0;
+    int decisions = 0, followed = 0;
   };
 
   Summary summarise(const std::vector<PolicyMatchResult>& results, const std::vector<PolicyMatchResult>& baseline)
@@ -48,6 +56,8 @@ namespace
       summary.teamInterceptions += results[s].teamInterceptions / static_cast<double>(results.size());
       summary.scored += results[s].goalsScored;
       summary.conceded += results[s].goalsConceded;
+      summary.decisions += results[s].decisions;
+      summary.followed += results[s].followed;
     }
     summary.reward = PolicyEvaluation::interval(rewards);
     summary.difference = PolicyEvaluation::interval(differences);
@@ -66,13 +76,13 @@ namespace
     long long matches = 20, seed = 1, threads = 2, duration = -1;
     std::string baselineFile, config;
     std::vector<std::string> policyFiles;
-    bool quiet = false;
+    bool quiet = false, search = false;
     for(std::size_t i = 0; i < arguments.size(); ++i)
     {
       const std::string& option = arguments[i];
-      if(option == "--quiet")
+      if(option == "--quiet" || option == "--search")
       {
-        quiet = true;
+        (option == "--quiet" ? quiet : search) = true;
         continue;
       }
       if(option.rfind("--", 0) != 0)
@@ -126,21 +136,36 @@ namespace
       for(const std::string& file : policyFiles)
         policies.push_back(PolicyFile::read(file));
       const SimModel model = SimModel::build(SceneLoader::load(setup.scene), setup.configDirectory);
+      MCSDAParameters searchParameters;
+      if(search)
+      {
+        const std::string file = setup.configDirectory + "/Learning/mcsda.cfg";
+        InMapFile stream(file);
+        if(!stream.exists())
+        {
+          std::cerr << file << ": cannot read the search parameters\n";
+          return CommandLine::badInput;
+        }
+        stream >> searchParameters;
+      }
       std::vector<std::uint64_t> seeds;
       for(long long s = 0; s < matches; ++s)
         seeds.push_back(static_cast<std::uint64_t>(seed + s));
       const auto start = std::chrono::steady_clock::now();
       const bool terminal = isatty(STDERR_FILENO);
-      const auto results = PolicyEvaluation::play(setup, model, policies, seeds, static_cast<int>(threads), [&](std::size_t done, std::size_t total) {
-        if(!quiet && (terminal || done % 20 == 0 || done == total))
-          std::fprintf(stderr, terminal ? "\rmatch %zu of %zu" : "match %zu of %zu\n", done, total);
-      });
+      const auto results = PolicyEvaluation::play(
+        setup, model, policies, seeds, static_cast<int>(threads), [&](std::size_t done, std::size_t total) {
+          if(!quiet && (terminal || done % 20 == 0 || done == total))
+            std::fprintf(stderr, terminal ? "\rmatch %zu of %zu" : "match %zu of %zu\n", done, total);
+        },
+        search ? &searchParameters : nullptr);
       if(!quiet && terminal)
         std::fprintf(stderr, "\n");
 
       std::printf("%lld matches per policy (seeds %lld-%lld) of %s against %s; the defender's average normalised reward\n", matches, seed, seed + matches - 1, setup.scenarios[0].c_str(),
         setup.scenarios[1].c_str());
-      std::printf("%-40s %8s %19s %24s %9s %9s %6s %6s\n", "policy", "reward", "95 % CI", "difference to baseline", "def.int.", "team int.", "scored", "conc.");
+      std::printf("%-40s %8s %19s %24s %9s %9s %6s %6s%s\n", "policy", "reward", "95 % CI", "difference to baseline", "def.int.", "team int.", "scored", "conc.",
+        search ? "  follows" : "");
       for(std::size_t p = 0; p < policies.size(); ++p)
       {
         const Summary summary = summarise(results[p], results[0]);
@@ -148,8 +173,11 @@ namespace
         char difference[64] = "";
         if(p > 0)
           std::snprintf(difference, sizeof(difference), "%+.4f [%+.4f, %+.4f]", summary.difference.mean, summary.difference.low, summary.difference.high);
-        std::printf("%-40s %8.4f [%.4f, %.4f] %24s %9.1f %9.1f %6d %6d\n", name.c_str(), summary.reward.mean, summary.reward.low, summary.reward.high, difference,
+        std::printf("%-40s %8.4f [%.4f, %.4f] %24s %9.1f %9.1f %6d %6d", name.c_str(), summary.reward.mean, summary.reward.low, summary.reward.high, difference,
           summary.defenderInterceptions, summary.teamInterceptions, summary.scored, summary.conceded);
+        if(search)
+          std::printf("  %6.1f %%", 100.0 * summary.followed / std::max(1, summary.decisions));
+        std::printf("\n");
       }
       for(std::size_t p = 1; p < policies.size(); ++p)
       {
@@ -160,6 +188,8 @@ namespace
           summary.difference.low > 0.0 ? "above" : summary.difference.high < 0.0 ? "below"
                                                                                  : "includes");
       }
+      if(search)
+        std::printf("follows: of the defender's decisions searched (each feasible action by K rollouts), the share in which it chose the best action\n");
       std::printf("%.1f s wall on %lld threads\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), threads);
       return 0;
     });

@@ -3,6 +3,7 @@
  */
 
 #include "PolicyEvaluation.h"
+#include "Learning/Training/DecisionSearch.h"
 #include "Learning/Training/LearnerPolicy.h"
 #include "Simulation/Match/MatchSeries.h"
 #include <cmath>
@@ -10,16 +11,28 @@
 #include <mutex>
 #include <stdexcept>
 
-PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy)
+PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search)
 {
   const int learner = model.robotIndex(0, model.match.defenderNumber);
   if(learner < 0)
     throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in the first team");
   Match match(setup, model);
   installPolicy(match, learner, policy);
-  match.run();
-  const MatchStatistics& stats = match.statistics();
   PolicyMatchResult result;
+  if(search)
+  {
+    DecisionSearch searcher(match, *search);
+    while(match.step())
+      for(const MatchLogSearch& decision : searcher.searchLastStep(match))
+        if(decision.robot == learner)
+        {
+          ++result.decisions;
+          result.followed += decision.policyAction == decision.best;
+        }
+  }
+  else
+    match.run();
+  const MatchStatistics& stats = match.statistics();
   result.seed = setup.seed;
   result.reward = stats.players()[learner].averageReward();
   result.defenderInterceptions = stats.players()[learner].interceptions;
@@ -30,7 +43,7 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
 }
 
 std::vector<std::vector<PolicyMatchResult>> PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const std::vector<DefenderPolicy>& policies,
-  const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(std::size_t, std::size_t)>& progress)
+  const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(std::size_t, std::size_t)>& progress, const MCSDAParameters* search)
 {
   std::vector<std::vector<PolicyMatchResult>> results(policies.size(), std::vector<PolicyMatchResult>(seeds.size()));
   const std::size_t total = policies.size() * seeds.size();
@@ -39,7 +52,7 @@ std::vector<std::vector<PolicyMatchResult>> PolicyEvaluation::play(const MatchSe
   MatchSeries::runInParallel(total, threads, [&](std::size_t job) {
     MatchSetup one = setup;
     one.seed = seeds[job % seeds.size()];
-    results[job / seeds.size()][job % seeds.size()] = play(one, model, policies[job / seeds.size()]);
+    results[job / seeds.size()][job % seeds.size()] = play(one, model, policies[job / seeds.size()], search);
     std::lock_guard<std::mutex> lock(mutex);
     ++done;
     if(progress)

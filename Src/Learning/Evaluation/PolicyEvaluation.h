@@ -5,11 +5,13 @@
  * a given policy) against the expert team, the same seeds for every policy, so that policies are
  * compared match by match (paired). Per match: the defender's average normalised reward (Eq. 2,
  * sampled every rewardSamplePeriod of play), its interceptions and the team's, goals scored and
- * conceded.
+ * conceded; with search parameters also how often its decisions were the best action of a Monte
+ * Carlo search of them (DecisionSearch; the matches stay the same).
  */
 
 #pragma once
 
+#include "Learning/Training/MCSDAParameters.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Simulation/Match/Match.h"
 #include <cstdint>
@@ -24,6 +26,8 @@ struct PolicyMatchResult
   int teamInterceptions = 0;
   int goalsScored = 0;
   int goalsConceded = 0;
+  int decisions = 0; /**< The learner's decisions searched (only with search parameters). */
+  int followed = 0; /**< Of them, those in which it chose the search's best action. */
 };
 
 /** A mean with its 95 % confidence interval (Student's t). */
@@ -36,12 +40,12 @@ struct MeanInterval
 
 namespace PolicyEvaluation
 {
-  /** Plays one match of setup (first team: the learner) with the learner defender's policy replaced. */
-  PolicyMatchResult play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy);
+  /** Plays one match of setup (first team: the learner) with the learner defender's policy replaced; with search, its decisions are searched. */
+  PolicyMatchResult play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search = nullptr);
 
   /** results[p][s]: policy p in the match of seeds[s], played on `threads` threads (results do not depend on it). */
   std::vector<std::vector<PolicyMatchResult>> play(const MatchSetup& setup, const SimModel& model, const std::vector<DefenderPolicy>& policies, const std::vector<std::uint64_t>& seeds,
-    int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+    int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {}, const MCSDAParameters* search = nullptr);
 
   /** Mean and 95 % confidence interval of the values (the interval is the mean itself for fewer than 2). */
   MeanInterval interval(const std::vector<double>& values);

@@ -3,7 +3,7 @@
  *
  * Tests of the evaluation: confidence intervals against hand-computed ones, Student's t, and
  * evaluation matches that are deterministic, independent of the thread count, and played with
- * the given policy.
+ * the given policy, and not changed by searching the defender's decisions.
  */
 
 #include "Learning/Evaluation/PolicyEvaluation.h"
@@ -48,4 +48,29 @@ TEST(PolicyEvaluationTest, MatchesAreDeterministicAndPlayedWithThePolicy)
       EXPECT_LT(one[p][s].reward, 1.0);
     }
   EXPECT_NE(one[0][0].reward, one[1][0].reward) << "another policy, another defender";
+}
+
+TEST(PolicyEvaluationTest, SearchedMatchesAreTheSameAndCountTheDefendersDecisions)
+{
+  MatchSetup setup;
+  setup.configDirectory = configDirectory();
+  setup.scenarios = {"MCSDA", "DirectAttack"};
+  setup.halfDuration = 30000;
+  MCSDAParameters search = TrainingTestSupport::parameters();
+  search.simulations = 2;
+  const std::vector<DefenderPolicy> policies = {constant(DefenderAction::stand), constant(DefenderAction::moveUp)};
+  const auto plain = PolicyEvaluation::play(setup, model(), policies, {5}, 2);
+  const auto searched = PolicyEvaluation::play(setup, model(), policies, {5}, 2, {}, &search);
+  for(std::size_t p = 0; p < policies.size(); ++p)
+  {
+    EXPECT_EQ(searched[p][0].reward, plain[p][0].reward) << "searching changes nothing in the match";
+    EXPECT_EQ(searched[p][0].defenderInterceptions, plain[p][0].defenderInterceptions);
+    EXPECT_EQ(searched[p][0].goalsConceded, plain[p][0].goalsConceded);
+    EXPECT_EQ(plain[p][0].decisions, 0);
+    // 60 s of play, a decision every 0.5 s while the defender is on the field.
+    EXPECT_GT(searched[p][0].decisions, 60);
+    EXPECT_LE(searched[p][0].decisions, 121);
+    EXPECT_GE(searched[p][0].followed, 0);
+    EXPECT_LE(searched[p][0].followed, searched[p][0].decisions);
+  }
 }
