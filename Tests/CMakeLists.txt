@@ -109,21 +109,20 @@ set_tests_properties(App.LearnRejectsMissingDatasetExitsNonZero PROPERTIES WILL_
 add_test(NAME App.LearnRejectsUnknownClassifier COMMAND mcsda learn data.dat --classifier svm)
 set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_EXPRESSION "bad option '--classifier svm'")
 
+# A test script (Tests/Scripts) given the mcsda binary, the configuration and a work folder of its
+# own; it passes when it prints the message.
+function(mcsda_script_test name script folder message)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/${script} $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/${folder})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+endfunction()
+
 # ---- mcsda train and mcsda evaluate (Docs/MCSDA.md, "The MCSDA trainer") ----
 # Killed (SIGKILL) or interrupted (Ctrl-C) mid-training and resumed: the same policy and dataset,
 # byte for byte, as an uninterrupted run.
-add_test(NAME App.TrainKilledAndResumedEqualsUninterrupted
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/trainKillResume.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/TrainKillResume)
-set_tests_properties(App.TrainKilledAndResumedEqualsUninterrupted PROPERTIES PASS_REGULAR_EXPRESSION "train kill and resume: all checks passed")
-add_test(NAME App.RenderReplayDecodesAndRejectsBadInput
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/renderReplay.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/RenderReplay)
-set_tests_properties(App.RenderReplayDecodesAndRejectsBadInput PROPERTIES PASS_REGULAR_EXPRESSION "render replay: all checks passed")
-add_test(NAME App.ReplayPlaysInABrowser
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/browserPlayback.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/BrowserPlayback)
-set_tests_properties(App.ReplayPlaysInABrowser PROPERTIES PASS_REGULAR_EXPRESSION "browser playback: all checks passed")
-add_test(NAME App.TrainLogsRollInsWhoseSearchesRender
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/renderSearches.sh $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/RenderSearches)
-set_tests_properties(App.TrainLogsRollInsWhoseSearchesRender PROPERTIES PASS_REGULAR_EXPRESSION "render searches: all checks passed")
+mcsda_script_test(App.TrainKilledAndResumedEqualsUninterrupted trainKillResume.sh TrainKillResume "train kill and resume: all checks passed")
+mcsda_script_test(App.RenderReplayDecodesAndRejectsBadInput renderReplay.sh RenderReplay "render replay: all checks passed")
+mcsda_script_test(App.ReplayPlaysInABrowser browserPlayback.sh BrowserPlayback "browser playback: all checks passed")
+mcsda_script_test(App.TrainLogsRollInsWhoseSearchesRender renderSearches.sh RenderSearches "render searches: all checks passed")
 add_test(NAME App.TrainRejectsMalformedParameters
   COMMAND mcsda train --parameters ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/badParameters.cfg --work ${CMAKE_CURRENT_BINARY_DIR}/TrainBadParameters)
 set_tests_properties(App.TrainRejectsMalformedParameters PROPERTIES PASS_REGULAR_EXPRESSION "badParameters.cfg:4: unknown attribute 'horizn'")

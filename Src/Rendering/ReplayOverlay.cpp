@@ -47,6 +47,13 @@ cv::Scalar ReplayOverlay::teamColor(const std::string& name)
   return {128, 128, 128};
 }
 
+void ReplayOverlay::shade(cv::Mat& image, const cv::Rect& rectangle)
+{
+  cv::Mat region = image(rectangle & cv::Rect(0, 0, image.cols, image.rows));
+  const cv::Mat dark(region.size(), region.type(), cv::Scalar(25, 25, 25));
+  cv::addWeighted(region, 0.3, dark, 0.7, 0.0, region);
+}
+
 std::string ReplayOverlay::clock(const MatchLogFrame& frame)
 {
   const int seconds = std::max(0, frame.timeRemaining / 1000);
@@ -120,9 +127,7 @@ void ReplayOverlay::draw(cv::Mat& image, const CameraView& camera, const MatchLo
   // The scoreboard, top left: [colour] 1 : 0 [colour], clock, state.
   const int height = px(40), left = px(16), top = px(14), swatch = px(34), number = px(44);
   const int width = 2 * swatch + 2 * number + px(30) + px(360);
-  cv::Mat region = image(cv::Rect(left, top, std::min(width, image.cols - left), std::min(height, image.rows - top)));
-  cv::Mat shade(region.size(), region.type(), cv::Scalar(25, 25, 25));
-  cv::addWeighted(region, 0.3, shade, 0.7, 0.0, region);
+  shade(image, cv::Rect(left, top, width, height));
   int x = left;
   for(int team = 0; team < 2; ++team)
   {

@@ -29,6 +29,9 @@ namespace ReplayOverlay
   void draw(cv::Mat& image, const CameraView& camera, const MatchLogHeader& header, const MatchLogFrame& frame, const std::string teamColors[2],
     const MatchLogSearch* search = nullptr);
 
+  /** Darkens a rectangle of the image (clipped to it) as the background of a panel. */
+  void shade(cv::Mat& image, const cv::Rect& rectangle);
+
   /** "1st half 07:23" style clock text of a frame. */
   std::string clock(const MatchLogFrame& frame);
 

@@ -23,6 +23,9 @@ namespace SearchOverlay
   /** How long after its decision a search stays on screen unless the same robot's next one comes first, ms. */
   constexpr std::uint32_t holdTime = 2000;
 
+  /** Whether a search is shown at a match time (ms): from its decision on for holdTime. */
+  bool shows(const MatchLogSearch& search, double time);
+
   /** The search to show at a match time (ms): the latest one at or before it that is still held; nullptr if none. */
   const MatchLogSearch* at(const std::vector<MatchLogSearch>& searches, double time);
 

@@ -18,6 +18,14 @@ std::vector<const CommandLine::Command*>& CommandLine::commands()
   return all;
 }
 
+const CommandLine::Command* CommandLine::find(const std::string& name)
+{
+  for(const Command* command : commands())
+    if(name == command->name)
+      return command;
+  return nullptr;
+}
+
 std::string CommandLine::configDirectory(const std::string& given)
 {
   if(!given.empty())

@@ -27,6 +27,9 @@ namespace CommandLine
   /** All registered commands, in registration order. */
   std::vector<const Command*>& commands();
 
+  /** The registered command of that name, nullptr if there is none. */
+  const Command* find(const std::string& name);
+
   struct Registration
   {
     Registration(const Command& command) { commands().push_back(&command); }

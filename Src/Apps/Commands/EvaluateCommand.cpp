@@ -7,9 +7,9 @@
 
 #include "CommandLine.h"
 #include "Learning/Evaluation/PolicyEvaluation.h"
+#include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Simulation/Scene/SceneLoader.h"
-#include "Tools/Streams/InStreams.h"
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -140,13 +140,11 @@ namespace
       if(search)
       {
         const std::string file = setup.configDirectory + "/Learning/mcsda.cfg";
-        InMapFile stream(file);
-        if(!stream.exists())
+        if(!readMCSDAParameters(file, searchParameters))
         {
           std::cerr << file << ": cannot read the search parameters\n";
           return CommandLine::badInput;
         }
-        stream >> searchParameters;
       }
       std::vector<std::uint64_t> seeds;
       for(long long s = 0; s < matches; ++s)

@@ -8,6 +8,7 @@
 #include "CommandLine.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogReader.h"
+#include "Simulation/Match/SearchSummary.h"
 #include "Simulation/World/SimEvent.h"
 #include <algorithm>
 #include <cstdio>
@@ -71,37 +72,13 @@ namespace
     {
       MatchLogReader reader(arguments[1]);
       std::size_t counts[eventTypes] = {};
-      std::size_t otherEvents = 0, searches = 0, rollouts = 0, agreed = 0, compared = 0;
-      double regret = 0.0;
-      std::uint32_t firstSearch = 0, lastSearch = 0;
+      std::size_t otherEvents = 0;
+      SearchSummary searches;
       for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
         if(type == MatchLogFormat::eventRecord)
           ++(reader.event().type < eventTypes ? counts[reader.event().type] : otherEvents);
         else if(type == MatchLogFormat::searchRecord)
-        {
-          firstSearch = searches ? std::min(firstSearch, reader.search().time) : reader.search().time;
-          lastSearch = std::max(lastSearch, reader.search().time);
-          ++searches;
-          const MatchLogSearch& search = reader.search();
-          agreed += search.policyAction == search.best;
-          float best = 0.f, chosen = 0.f;
-          bool evaluated = false;
-          for(const MatchLogActionValue& action : search.actions)
-          {
-            rollouts += action.rollouts.size();
-            best = action.action == search.best ? action.value : best;
-            if(action.action == search.policyAction)
-            {
-              chosen = action.value;
-              evaluated = true;
-            }
-          }
-          if(evaluated)
-          {
-            regret += best - chosen;
-            ++compared;
-          }
-        }
+          searches.add(reader.search());
       const MatchLogHeader& header = reader.header();
       const MatchLogEnd& end = reader.end();
       std::cout << arguments[1] << ": match log, format version " << MatchLogFormat::version << ", " << reader.fileSize() << " bytes\n"
@@ -119,11 +96,12 @@ namespace
         std::cout << "  " << eventNames[i] << ": " << counts[i] << "\n";
       if(otherEvents)
         std::cout << "  other: " << otherEvents << "\n";
-      if(searches)
+      if(searches.decisions)
       {
-        std::printf("MCSDA searches: %zu decisions at %.2f s to %.2f s (match time), %zu rollouts\n", searches, firstSearch / 1000.0, lastSearch / 1000.0, rollouts);
-        std::printf("  the policy chose the best action: %zu (%.1f %%); mean V(s,a*) - V(s,policy): %.4f\n", agreed, 100.0 * agreed / searches,
-          compared ? regret / compared : 0.0);
+        std::printf("MCSDA searches: %zu decisions at %.2f s to %.2f s (match time), %zu rollouts\n", searches.decisions, searches.first / 1000.0, searches.last / 1000.0,
+          searches.rollouts);
+        std::printf("  the policy chose the best action: %zu (%.1f %%); mean V(s,a*) - V(s,policy): %.4f\n", searches.followed, 100.0 * searches.followedShare(),
+          searches.meanLoss());
       }
       if(reader.skippedRecords())
         std::cout << "skipped records of later format additions: " << reader.skippedRecords() << "\n";

@@ -6,6 +6,7 @@
 
 #include "CommandLine.h"
 #include "Learning/Training/DecisionSearch.h"
+#include "Learning/Training/MCSDAParametersFile.h"
 #include "Platform/File.h"
 #include "Rendering/ReplayRenderer.h"
 #include "Rendering/SearchOverlay.h"
@@ -15,13 +16,14 @@
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/Match/MatchSeries.h"
-#include "Tools/Streams/InStreams.h"
+#include "Simulation/Match/SearchSummary.h"
 #include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace
@@ -225,19 +227,17 @@ namespace
         encoder->push(renderer->render(MatchRecorder::frame(match), 0.f)); // the state before the first step, as the log's first frame
       }
       std::unique_ptr<DecisionSearch> searcher;
-      std::vector<MatchLogSearch> shown; // the latest search, for the video
-      int agreed = 0;
+      std::optional<MatchLogSearch> latest; // for the video
+      SearchSummary searches;
       if(search)
       {
         const std::string file = setup.configDirectory + "/Learning/mcsda.cfg";
-        InMapFile stream(file);
-        if(!stream.exists())
+        MCSDAParameters parameters;
+        if(!readMCSDAParameters(file, parameters))
         {
           std::cerr << file << ": cannot read the search parameters\n";
           return CommandLine::badInput;
         }
-        MCSDAParameters parameters;
-        stream >> parameters;
         searcher = std::make_unique<DecisionSearch>(match, parameters);
       }
       interrupted = 0;
@@ -251,13 +251,13 @@ namespace
         if(searcher)
           for(const MatchLogSearch& decision : searcher->searchLastStep(match))
           {
-            agreed += decision.policyAction == decision.best;
+            searches.add(decision);
             if(recorder)
               recorder->record(decision);
-            shown = {decision};
+            latest = decision;
           }
         if(encoder && match.thoughtInLastStep())
-          encoder->push(renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate), SearchOverlay::at(shown, match.state().time)));
+          encoder->push(renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate), latest && SearchOverlay::shows(*latest, match.state().time) ? &*latest : nullptr));
         if(!quiet && match.state().time >= nextProgress)
         {
           nextProgress = match.state().time + 30000;
@@ -284,8 +284,8 @@ namespace
         encoder->finish();
       std::cout << MatchReport::table(match);
       if(searcher)
-        std::printf("\nMCSDA searches: %d decisions; the policy chose the search's best action in %d (%.1f %%)\n", searcher->decisions(), agreed,
-          100.0 * agreed / std::max(1, searcher->decisions()));
+        std::printf("\nMCSDA searches: %zu decisions; the policy chose the search's best action in %zu (%.1f %%)\n", searches.decisions, searches.followed,
+          100.0 * searches.followedShare());
       std::cout << "\nsimulated " << match.state().time / 1000.0 << " s in " << seconds << " s wall (" << match.state().time / 1000.0 / std::max(seconds, 1e-9)
                 << "x real time)\n";
       if(!jsonFile.empty())

@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "Learning/Policy/PolicyFile.h"
+#include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/MCSDATrainer.h"
 #include "Platform/File.h"
 #include "Simulation/Scene/SceneLoader.h"
@@ -151,14 +152,10 @@ namespace
 
     return CommandLine::runLoading("mcsda train", [&]() -> int {
       MCSDAParameters parameters;
+      if(!readMCSDAParameters(parametersFile, parameters))
       {
-        InMapFile stream(parametersFile);
-        if(!stream.exists())
-        {
-          std::cerr << parametersFile << ": cannot read the training parameters\n";
-          return CommandLine::badInput;
-        }
-        stream >> parameters;
+        std::cerr << parametersFile << ": cannot read the training parameters\n";
+        return CommandLine::badInput;
       }
       if(iterations >= 0)
         parameters.iterations = static_cast<int>(iterations);

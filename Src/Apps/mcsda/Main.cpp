@@ -27,25 +27,25 @@ int main(int argc, char** argv)
     printOverview();
     return argc < 2 ? CommandLine::badInput : 0;
   }
-  for(const CommandLine::Command* command : CommandLine::commands())
-    if(!std::strcmp(argv[1], command->name))
-    {
-      const std::vector<std::string> arguments(argv + 2, argv + argc);
-      if(CommandLine::wantsHelp(arguments))
-      {
-        std::cout << command->usage;
-        return 0;
-      }
-      try
-      {
-        return command->run(arguments);
-      }
-      catch(const std::exception& e)
-      {
-        std::cerr << "mcsda " << command->name << ": " << e.what() << std::endl;
-        return CommandLine::badInput;
-      }
-    }
-  std::cerr << "mcsda: unknown command '" << argv[1] << "' (mcsda --help lists the commands)" << std::endl;
-  return CommandLine::badInput;
+  const CommandLine::Command* command = CommandLine::find(argv[1]);
+  if(!command)
+  {
+    std::cerr << "mcsda: unknown command '" << argv[1] << "' (mcsda --help lists the commands)" << std::endl;
+    return CommandLine::badInput;
+  }
+  const std::vector<std::string> arguments(argv + 2, argv + argc);
+  if(CommandLine::wantsHelp(arguments))
+  {
+    std::cout << command->usage;
+    return 0;
+  }
+  try
+  {
+    return command->run(arguments);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "mcsda " << command->name << ": " << e.what() << std::endl;
+    return CommandLine::badInput;
+  }
 }

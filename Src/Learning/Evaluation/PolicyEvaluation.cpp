@@ -6,6 +6,7 @@
 #include "Learning/Training/DecisionSearch.h"
 #include "Learning/Training/LearnerPolicy.h"
 #include "Simulation/Match/MatchSeries.h"
+#include "Simulation/Match/SearchSummary.h"
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -22,13 +23,13 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
   if(search)
   {
     DecisionSearch searcher(match, *search);
+    SearchSummary summary;
     while(match.step())
       for(const MatchLogSearch& decision : searcher.searchLastStep(match))
         if(decision.robot == learner)
-        {
-          ++result.decisions;
-          result.followed += decision.policyAction == decision.best;
-        }
+          summary.add(decision);
+    result.decisions = static_cast<int>(summary.decisions);
+    result.followed = static_cast<int>(summary.followed);
   }
   else
     match.run();

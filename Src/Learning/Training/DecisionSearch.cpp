@@ -26,10 +26,9 @@ std::vector<MatchLogSearch> DecisionSearch::searchLastStep(Match& match)
       continue;
     const DefenderPolicy& policy = robot.process().get<DefenderPolicy>("DefenderPolicy");
     const std::vector<RolloutStart> state = {{world, i, match.model().robots[i].team, decision->features, decision->chosenAction}};
-    // Each decision draws from streams of its own: the number of decisions before it stands for the iteration.
+    // The number of decisions before this one stands for the iteration of the evaluator's streams.
     const std::vector<ActionValues> values = evaluator.evaluate(state, policy, seed, searched++, true);
-    MatchLogSearch search = searchRecord(state[0], values[0], policy.iteration);
-    searches.push_back(search);
+    searches.push_back(searchRecord(state[0], values[0], policy.iteration));
   }
   return searches;
 }

@@ -27,13 +27,10 @@ public:
   /** The searches of the decisions made in the match's last step (call after every Match::step()). */
   std::vector<MatchLogSearch> searchLastStep(Match& match);
 
-  /** The decisions searched so far. */
-  int decisions() const { return searched; }
-
 private:
   MCSDAParameters parameters;
   RolloutEvaluator evaluator;
   std::uint64_t seed;
   std::vector<unsigned> lastDecision; /**< Per robot: the time of the decision seen last. */
-  int searched = 0;
+  int searched = 0; /**< Decisions so far: each one's rollouts draw from streams of their own. */
 };

@@ -2,12 +2,14 @@
  * @file MatchLogSearchTest.cpp
  *
  * Tests of the search records of the match log (Docs/MatchLog.md, type 5): the Monte Carlo search
- * of an MCSDA decision written, read back, refused when malformed, and counted by mcsda log info.
+ * of an MCSDA decision written, read back, refused when malformed, summarised (SearchSummary) and
+ * counted by mcsda log info.
  */
 
 #include "MatchLogTestSupport.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogReader.h"
+#include "Simulation/Match/SearchSummary.h"
 #include "Simulation/Match/MatchLogWriter.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -270,4 +272,28 @@ TEST(MatchLogSearchTest, LogInfoCountsTheSearches)
   EXPECT_EQ(runLog({"info", path}, out, err), 0) << err;
   EXPECT_NE(out.find("MCSDA searches: 2 decisions at 1.25 s to 1.75 s (match time), 64 rollouts\n"), std::string::npos) << out;
   EXPECT_EQ(out.find("skipped records"), std::string::npos) << out;
+}
+
+TEST(MatchLogSearchTest, TheSummaryCountsFollowedDecisionsAndTheValueLost)
+{
+  SearchSummary summary;
+  EXPECT_EQ(summary.followedShare(), 0.0);
+  EXPECT_EQ(summary.meanLoss(), 0.0);
+  MatchLogSearch followed = search(900, 3, 2, 1); // best 2, policy 4: not evaluated
+  followed.policyAction = 2;
+  summary.add(followed);
+  MatchLogSearch missed = search(300, 3, 2, 1);
+  missed.policyAction = 0;
+  summary.add(missed);
+  summary.add(search(600, 3, 2, 1)); // the policy's action was not evaluated: no loss counted
+  EXPECT_EQ(summary.decisions, 3u);
+  EXPECT_EQ(summary.followed, 1u);
+  EXPECT_EQ(summary.rollouts, 18u);
+  EXPECT_EQ(summary.first, 300u);
+  EXPECT_EQ(summary.last, 900u);
+  EXPECT_DOUBLE_EQ(summary.followedShare(), 1.0 / 3.0);
+  // Lost: 0 where it followed, V(best) - V(stand) where it did not; the mean over those two.
+  const double lost = missed.actions[2].value - missed.actions[0].value;
+  EXPECT_GT(lost, 0.0);
+  EXPECT_NEAR(summary.meanLoss(), lost / 2.0, 1e-6);
 }

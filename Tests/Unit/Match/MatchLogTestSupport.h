@@ -8,12 +8,11 @@
 
 #pragma once
 
-#include "Apps/Commands/CommandLine.h"
+#include "Unit/CommandTestSupport.h"
 #include "Simulation/Match/MatchLogCrc.h"
 #include "Simulation/Match/MatchLogFormat.h"
 #include "Simulation/Match/MatchLogPayload.h"
 #include <gtest/gtest.h>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -80,19 +79,6 @@ namespace MatchLogTestSupport
     return makeRecord(MatchLogFormat::endRecord, payloadOf(end));
   }
 
-  inline int runLog(const std::vector<std::string>& arguments, std::string& out, std::string& err)
-  {
-    for(const CommandLine::Command* command : CommandLine::commands())
-      if(!std::strcmp(command->name, "log"))
-      {
-        testing::internal::CaptureStdout();
-        testing::internal::CaptureStderr();
-        const int result = command->run(arguments);
-        out = testing::internal::GetCapturedStdout();
-        err = testing::internal::GetCapturedStderr();
-        return result;
-      }
-    ADD_FAILURE() << "no log command";
-    return -1;
-  }
+  /** mcsda log with the arguments, its output captured. */
+  inline int runLog(const std::vector<std::string>& arguments, std::string& out, std::string& err) { return runCommand("log", arguments, out, err); }
 }

@@ -4,30 +4,15 @@
  * Tests of mcsda scene check|info on the test scenes.
  */
 
-#include "Apps/Commands/CommandLine.h"
+#include "Unit/CommandTestSupport.h"
 #include "Platform/File.h"
 #include <gtest/gtest.h>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 namespace
 {
-  int runScene(const std::vector<std::string>& arguments, std::string& out, std::string& err)
-  {
-    for(const CommandLine::Command* command : CommandLine::commands())
-      if(!std::strcmp(command->name, "scene"))
-      {
-        testing::internal::CaptureStdout();
-        testing::internal::CaptureStderr();
-        const int result = command->run(arguments);
-        out = testing::internal::GetCapturedStdout();
-        err = testing::internal::GetCapturedStderr();
-        return result;
-      }
-    ADD_FAILURE() << "no scene command";
-    return -1;
-  }
+  int runScene(const std::vector<std::string>& arguments, std::string& out, std::string& err) { return runCommand("scene", arguments, out, err); }
 }
 
 TEST(SceneCommandTest, CheckAcceptsTheTestScene)

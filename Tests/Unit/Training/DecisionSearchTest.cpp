@@ -69,7 +69,6 @@ TEST(DecisionSearchTest, EveryDecisionInPlayingIsSearchedAndTheMatchStaysTheSame
     searches.push_back(s);
   }
   EXPECT_GE(decisions, static_cast<int>(playTime / static_cast<unsigned>(parameters.decisionPeriod)) - 4) << "a decision every period";
-  EXPECT_EQ(search.decisions(), decisions);
 
   // Reading the match changed nothing in it.
   for(int i = 0; i < searched.state().robotCount; ++i)

@@ -33,21 +33,14 @@ namespace
     return parameters;
   }
 
+  /** Demonstrations of a simple rule: walk level with the ball along the field. */
   std::vector<DefenderSample> demonstrations()
   {
-    std::vector<DefenderSample> samples;
-    SimRandom random(23);
-    for(int i = 0; i < 200; ++i)
-    {
-      DefenderSample sample;
-      sample.features.robot = Vector2f(random.uniform(-4000.f, -1000.f), random.uniform(-2500.f, 2500.f));
-      sample.features.ball = Vector2f(random.uniform(-4000.f, 4000.f), random.uniform(-2500.f, 2500.f));
-      const float dx = sample.features.ball.x() - sample.features.robot.x();
-      sample.action = std::abs(dx) < 500.f ? DefenderAction::stand : dx > 0.f ? DefenderAction::moveUp
-                                                                              : DefenderAction::moveDown;
-      samples.push_back(sample);
-    }
-    return samples;
+    return TrainingTestSupport::demonstrations(200, 23, [](const DefenderFeatures& features) {
+      const float dx = features.ball.x() - features.robot.x();
+      return std::abs(dx) < 500.f ? DefenderAction::stand : dx > 0.f ? DefenderAction::moveUp
+                                                                     : DefenderAction::moveDown;
+    });
   }
 
   class LogFolder

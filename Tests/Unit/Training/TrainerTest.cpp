@@ -33,19 +33,11 @@ namespace
   /** Demonstrations of a simple rule: walk level with the ball across the field. */
   std::vector<DefenderSample> demonstrations()
   {
-    std::vector<DefenderSample> samples;
-    SimRandom random(17);
-    for(int i = 0; i < 300; ++i)
-    {
-      DefenderSample sample;
-      sample.features.robot = Vector2f(random.uniform(-4000.f, -1000.f), random.uniform(-2500.f, 2500.f));
-      sample.features.ball = Vector2f(random.uniform(-4000.f, 4000.f), random.uniform(-2500.f, 2500.f));
-      const float dy = sample.features.ball.y() - sample.features.robot.y();
-      sample.action = std::abs(dy) < 300.f ? DefenderAction::stand : dy > 0.f ? DefenderAction::moveLeft
-                                                                              : DefenderAction::moveRight;
-      samples.push_back(sample);
-    }
-    return samples;
+    return TrainingTestSupport::demonstrations(300, 17, [](const DefenderFeatures& features) {
+      const float dy = features.ball.y() - features.robot.y();
+      return std::abs(dy) < 300.f ? DefenderAction::stand : dy > 0.f ? DefenderAction::moveLeft
+                                                                     : DefenderAction::moveRight;
+    });
   }
 }
 

@@ -1,21 +1,24 @@
 /**
  * @file TrainingTestSupport.h
  *
- * What the training tests share: the shipped model and parameters, constant policies and
- * hand-made rollout starts.
+ * What the training tests share: the shipped model and parameters, constant policies, synthetic
+ * demonstrations and hand-made rollout starts.
  */
 
 #pragma once
 
-#include "Learning/Training/MCSDAParameters.h"
+#include "Learning/Dataset/DefenderDataset.h"
+#include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/RolloutStart.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/SimWorld.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
-#include "Tools/Streams/InStreams.h"
+#include <gtest/gtest.h>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace TrainingTestSupport
 {
@@ -34,9 +37,27 @@ namespace TrainingTestSupport
   inline MCSDAParameters parameters()
   {
     MCSDAParameters result;
-    InMapFile stream(configDirectory() + "/Learning/mcsda.cfg");
-    stream >> result;
+    EXPECT_TRUE(readMCSDAParameters(configDirectory() + "/Learning/mcsda.cfg", result));
     return result;
+  }
+
+  /**
+   * count demonstrations drawn with the seed: the learner somewhere in the own half (x -4000 to
+   * -1000), the ball anywhere, labelled by the rule.
+   */
+  inline std::vector<DefenderSample> demonstrations(int count, std::uint64_t seed, const std::function<DefenderAction::Action(const DefenderFeatures&)>& rule)
+  {
+    std::vector<DefenderSample> samples;
+    SimRandom random(seed);
+    for(int i = 0; i < count; ++i)
+    {
+      DefenderSample sample;
+      sample.features.robot = Vector2f(random.uniform(-4000.f, -1000.f), random.uniform(-2500.f, 2500.f));
+      sample.features.ball = Vector2f(random.uniform(-4000.f, 4000.f), random.uniform(-2500.f, 2500.f));
+      sample.action = rule(sample.features);
+      samples.push_back(sample);
+    }
+    return samples;
   }
 
   /** A policy of one leaf. */
