@@ -14,6 +14,7 @@
 #include "SceneRenderer.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Simulation/Match/MatchLogData.h"
+#include "Simulation/Match/MatchLogSearch.h"
 #include <memory>
 #include <string>
 

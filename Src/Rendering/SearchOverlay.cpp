@@ -4,7 +4,7 @@
 
 #include "SearchOverlay.h"
 #include "ReplayOverlay.h"
-#include "Simulation/Match/MatchLogFormat.h"
+#include "Representations/BehaviorControl/DefenderAction.h"
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
@@ -177,14 +177,14 @@ const MatchLogSearch* SearchOverlay::at(const std::vector<MatchLogSearch>& searc
 
 cv::Scalar SearchOverlay::actionColor(int action)
 {
-  static const cv::Scalar colours[MatchLogFormat::maxSearchActions] = {{235, 235, 235}, {255, 170, 40}, {60, 90, 255}, {80, 230, 80}, {255, 80, 220}};
-  return action >= 0 && action < static_cast<int>(MatchLogFormat::maxSearchActions) ? colours[action] : cv::Scalar(128, 128, 128);
+  static const cv::Scalar colours[DefenderAction::numOfActions] = {{235, 235, 235}, {255, 170, 40}, {60, 90, 255}, {80, 230, 80}, {255, 80, 220}};
+  return action >= 0 && action < static_cast<int>(DefenderAction::numOfActions) ? colours[action] : cv::Scalar(128, 128, 128);
 }
 
 const char* SearchOverlay::actionName(int action)
 {
-  static const char* const names[MatchLogFormat::maxSearchActions] = {"stand", "move_up", "move_down", "move_left", "move_right"};
-  return action >= 0 && action < static_cast<int>(MatchLogFormat::maxSearchActions) ? names[action] : "?";
+  static const char* const names[DefenderAction::numOfActions] = {"stand", "move_up", "move_down", "move_left", "move_right"};
+  return action >= 0 && action < static_cast<int>(DefenderAction::numOfActions) ? names[action] : "?";
 }
 
 void SearchOverlay::draw(cv::Mat& image, const CameraView& camera, const MatchLogSearch& search)

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "CameraView.h"
-#include "Simulation/Match/MatchLogData.h"
+#include "Simulation/Match/MatchLogSearch.h"
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>

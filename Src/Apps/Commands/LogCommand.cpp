@@ -6,9 +6,10 @@
  */
 
 #include "CommandLine.h"
+#include "Learning/SearchLog/SearchLog.h"
+#include "Learning/SearchLog/SearchSummary.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogReader.h"
-#include "Simulation/Match/SearchSummary.h"
 #include "Simulation/World/SimEvent.h"
 #include <algorithm>
 #include <cstdio>
@@ -70,15 +71,15 @@ namespace
     }
     try
     {
-      MatchLogReader reader(arguments[1]);
+      MatchLogReader reader(arguments[1], {SearchRecordPayload::type});
       std::size_t counts[eventTypes] = {};
       std::size_t otherEvents = 0;
       SearchSummary searches;
       for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
         if(type == MatchLogFormat::eventRecord)
           ++(reader.event().type < eventTypes ? counts[reader.event().type] : otherEvents);
-        else if(type == MatchLogFormat::searchRecord)
-          searches.add(reader.search());
+        else if(type == SearchRecordPayload::type)
+          searches.add(SearchLog::read(reader));
       const MatchLogHeader& header = reader.header();
       const MatchLogEnd& end = reader.end();
       std::cout << arguments[1] << ": match log, format version " << MatchLogFormat::version << ", " << reader.fileSize() << " bytes\n"

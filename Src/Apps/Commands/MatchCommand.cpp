@@ -5,6 +5,8 @@
  */
 
 #include "CommandLine.h"
+#include "Learning/SearchLog/SearchLog.h"
+#include "Learning/SearchLog/SearchSummary.h"
 #include "Learning/Training/DecisionSearch.h"
 #include "Learning/Training/MCSDAParametersFile.h"
 #include "Platform/File.h"
@@ -16,7 +18,6 @@
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/Match/MatchSeries.h"
-#include "Simulation/Match/SearchSummary.h"
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -253,7 +254,7 @@ namespace
           {
             searches.add(decision);
             if(recorder)
-              recorder->record(decision);
+              SearchLog::write(recorder->log(), decision);
             latest = decision;
           }
         if(encoder && match.thoughtInLastStep())

@@ -6,6 +6,7 @@
  */
 
 #include "CommandLine.h"
+#include "Learning/SearchLog/SearchLog.h"
 #include "Rendering/ReplayRenderer.h"
 #include "Rendering/SearchOverlay.h"
 #include "Rendering/VideoEncoder.h"
@@ -195,9 +196,10 @@ namespace
     }
 
     MatchLog log;
+    std::vector<MatchLogSearch> searches;
     try
     {
-      log = MatchLogReader::read(logFile);
+      log = SearchLog::read(logFile, searches);
     }
     catch(const MatchLogError& error)
     {
@@ -209,7 +211,7 @@ namespace
       std::cerr << logFile << ": the log has no frames to render\n";
       return CommandLine::badInput;
     }
-    if(searchesOnly && log.searches.empty())
+    if(searchesOnly && searches.empty())
     {
       std::cerr << logFile << ": --searches, but the log holds no MCSDA searches (mcsda train --log records them)\n";
       return CommandLine::badInput;
@@ -230,7 +232,7 @@ namespace
       if(still)
       {
         const double time = std::clamp(pngTime * 1000.0, first, last);
-        const cv::Mat& image = renderer.render(frameAt(log.frames, time), 0.f, SearchOverlay::at(log.searches, time));
+        const cv::Mat& image = renderer.render(frameAt(log.frames, time), 0.f, SearchOverlay::at(searches, time));
         const std::string temporary = out + ".part.png";
         if(!cv::imwrite(temporary, image))
           throw std::runtime_error(out + ": cannot write the image there");
@@ -241,7 +243,7 @@ namespace
       double start = first, end = last;
       if(searchesOnly)
       {
-        const auto [earliest, latest] = std::minmax_element(log.searches.begin(), log.searches.end(), [](const MatchLogSearch& a, const MatchLogSearch& b) { return a.time < b.time; });
+        const auto [earliest, latest] = std::minmax_element(searches.begin(), searches.end(), [](const MatchLogSearch& a, const MatchLogSearch& b) { return a.time < b.time; });
         start = std::max(first, earliest->time - 2000.0);
         end = std::min(last, latest->time + static_cast<double>(SearchOverlay::holdTime));
       }
@@ -268,7 +270,7 @@ namespace
           return 130;
         }
         const double time = start + f * step;
-        encoder.push(renderer.render(frameAt(log.frames, time), f ? static_cast<float>(step / 1000.0) : 0.f, SearchOverlay::at(log.searches, time)));
+        encoder.push(renderer.render(frameAt(log.frames, time), f ? static_cast<float>(step / 1000.0) : 0.f, SearchOverlay::at(searches, time)));
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
         const int percent = (f + 1) * 10 / frames;
         if(!quiet && ((tty && (f % 10 == 0 || f + 1 == frames)) || (!tty && percent != lastReported)))
@@ -285,8 +287,8 @@ namespace
                 << (frames / fps * speed) << " s of match time from " << start / 1000.0 << " s";
       if(speed != 1.0)
         std::cout << " at speed " << speed;
-      if(!log.searches.empty())
-        std::cout << ", " << log.searches.size() << " MCSDA searches in the log";
+      if(!searches.empty())
+        std::cout << ", " << searches.size() << " MCSDA searches in the log";
       std::cout << "), " << options.camera << " camera; " << seconds << " s, "
                 << frames / std::max(seconds, 1e-9) << " frames/s\n";
       return 0;

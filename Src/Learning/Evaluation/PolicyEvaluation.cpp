@@ -6,7 +6,7 @@
 #include "Learning/Training/DecisionSearch.h"
 #include "Learning/Training/LearnerPolicy.h"
 #include "Simulation/Match/MatchSeries.h"
-#include "Simulation/Match/SearchSummary.h"
+#include "Learning/SearchLog/SearchSummary.h"
 #include <cmath>
 #include <limits>
 #include <mutex>

@@ -14,7 +14,7 @@
 #include "MCSDAParameters.h"
 #include "RolloutEvaluator.h"
 #include "Simulation/Match/Match.h"
-#include "Simulation/Match/MatchLogData.h"
+#include "Simulation/Match/MatchLogSearch.h"
 #include <cstdint>
 #include <vector>
 

@@ -4,7 +4,8 @@
 
 #include "MCSDATrainer.h"
 #include "SearchRecord.h"
-#include "Simulation/Match/MatchLogCrc.h"
+#include "Learning/SearchLog/SearchLog.h"
+#include "Tools/Streams/Crc32.h"
 #include "Tools/Streams/OutStreams.h"
 #include <algorithm>
 #include <chrono>
@@ -22,7 +23,7 @@ std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, std::
   OutMapString text;
   text << parameters;
   const std::string bytes = text.text();
-  return RolloutEvaluator::streamSeed(seed, MatchLogCrc::compute(bytes.data(), bytes.size()), bytes.size());
+  return RolloutEvaluator::streamSeed(seed, Crc32::compute(bytes.data(), bytes.size()), bytes.size());
 }
 
 PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed)
@@ -102,7 +103,7 @@ void MCSDATrainer::iterate(const RollInLog* log)
   if(recorder)
   {
     for(std::size_t i = 0; i < states.size(); ++i)
-      recorder->record(searchRecord(states[i], values[i], iteration));
+      SearchLog::write(recorder->log(), searchRecord(states[i], values[i], iteration));
     recorder->close(*match);
     for(ActionValues& value : values)
       for(std::vector<RolloutTrace>& traces : value.traces)

@@ -3,11 +3,11 @@
  */
 
 #include "SearchRecord.h"
-#include "Simulation/Match/MatchLogFormat.h"
+#include "Learning/SearchLog/SearchRecordPayload.h"
 #include <algorithm>
 #include <cmath>
 
-static_assert(DefenderAction::numOfActions <= MatchLogFormat::maxSearchActions, "a search record holds every defender action");
+static_assert(DefenderAction::numOfActions <= SearchRecordPayload::maxActions, "a search record holds every defender action");
 
 MatchLogSearch searchRecord(const RolloutStart& state, const ActionValues& values, int iteration)
 {
@@ -28,13 +28,13 @@ MatchLogSearch searchRecord(const RolloutStart& state, const ActionValues& value
     {
       MatchLogRollout rollout;
       rollout.value = trace.value;
-      for(std::size_t p = 0; p < trace.learner.size() && p < MatchLogFormat::maxRolloutPoints; ++p)
+      for(std::size_t p = 0; p < trace.learner.size() && p < SearchRecordPayload::maxRolloutPoints; ++p)
       {
         rollout.learner.push_back({trace.learner[p].x(), trace.learner[p].y()});
         rollout.ball.push_back({trace.ball[p].x(), trace.ball[p].y()});
       }
       entry.rollouts.push_back(rollout);
-      if(entry.rollouts.size() == MatchLogFormat::maxRollouts)
+      if(entry.rollouts.size() == SearchRecordPayload::maxRollouts)
         break;
     }
     search.actions.push_back(entry);

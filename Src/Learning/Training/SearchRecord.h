@@ -10,7 +10,7 @@
 
 #include "RolloutEvaluator.h"
 #include "RolloutStart.h"
-#include "Simulation/Match/MatchLogData.h"
+#include "Simulation/Match/MatchLogSearch.h"
 
 /** The record of a state's search; values must have been evaluated with traces. It keeps at most the format's 255 rollouts of 255 points per action. */
 MatchLogSearch searchRecord(const RolloutStart& state, const ActionValues& values, int iteration);

@@ -2,7 +2,8 @@
  * @file Simulation/Match/MatchLogData.h
  *
  * The content of a match log (see Docs/MatchLog.md for the file format): a header naming the
- * match, one frame per behaviour frame with the game, the ball and every robot, and the events.
+ * match, one frame per behaviour frame with the game, the ball and every robot, the events, and
+ * records of other types (additions) that the log carries without interpreting them.
  * Positions are world coordinates (the first team defends negative x), mm, mm/s, rad, ms.
  */
 
@@ -69,37 +70,16 @@ struct MatchLogEvent
   float x = 0.f, y = 0.f;
 };
 
-/** A point on the field (world coordinates, mm). */
-struct MatchLogPoint
+/**
+ * A record of a type the log does not interpret itself, an addition (MatchLogFormat::isAddition),
+ * e.g. MCSDA's search records (Learning/SearchLog/SearchLog.h).
+ */
+struct MatchLogRecord
 {
-  float x = 0.f, y = 0.f;
-};
-
-/** One Monte Carlo rollout: its return and where the learner and the ball were at its start and after each step. */
-struct MatchLogRollout
-{
-  float value = 0.f; /**< The summed reward of the rollout */
-  std::vector<MatchLogPoint> learner; /**< H + 1 positions */
-  std::vector<MatchLogPoint> ball; /**< As many as learner */
-};
-
-/** An action a search evaluated and its rollouts. */
-struct MatchLogActionValue
-{
-  std::uint8_t action = 0; /**< DefenderAction::Action */
-  float value = 0.f; /**< V(s, a), the mean of its rollouts' values */
-  std::vector<MatchLogRollout> rollouts; /**< K of them */
-};
-
-/** The Monte Carlo search of one MCSDA decision (the paper's Fig. 2): the actions evaluated in a state and their rollouts. */
-struct MatchLogSearch
-{
-  std::uint32_t time = 0; /**< Of the frame in which the learner decided, ms since the start */
-  std::uint16_t iteration = 0; /**< The MCSDA iteration whose roll-in it is */
-  std::uint8_t robot = 0; /**< The learner, an index into MatchLogHeader::robots */
-  std::int8_t policyAction = -1; /**< The action the current policy chose there, -1 unknown */
-  std::uint8_t best = 0; /**< The action of highest value: the state's label */
-  std::vector<MatchLogActionValue> actions; /**< In increasing order of action, 1 to 5 of them */
+  std::uint8_t type = 0;
+  std::uint64_t number = 0; /**< Its place in the file; the header record is 1 */
+  std::uint64_t offset = 0; /**< The byte of the file where it starts */
+  std::string payload;
 };
 
 /** The summary the end record of a log holds. */

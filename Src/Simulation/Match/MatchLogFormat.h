@@ -22,15 +22,21 @@ namespace MatchLogFormat
   /** The magic and the u32 version. */
   constexpr std::size_t fileHeaderSize = magicSize + 4;
 
-  /** The record types. Every other value is a later addition a reader skips. */
+  /**
+   * The types of the log's own records. Every other value is an addition (MatchLogRecord): any
+   * number, anywhere between header and end, its payload carried as it is; a reader returns the
+   * additions its caller names and skips the others. Docs/MatchLog.md lists the additions' types.
+   */
   enum RecordType : std::uint8_t
   {
     headerRecord = 1, /**< MatchLogHeader; exactly one, the first record */
     frameRecord = 2, /**< MatchLogFrame */
     eventRecord = 3, /**< MatchLogEvent */
     endRecord = 4, /**< MatchLogEnd; exactly one, the last record */
-    searchRecord = 5, /**< MatchLogSearch; any number, anywhere between header and end (a later addition that version-1 readers skip) */
   };
+
+  /** Whether type is an addition's rather than one of the log's own. */
+  constexpr bool isAddition(std::uint8_t type) { return type < headerRecord || type > endRecord; }
 
   /** u8 type and u32 payload length before the payload. */
   constexpr std::size_t recordHeadSize = 5;
@@ -46,11 +52,6 @@ namespace MatchLogFormat
 
   /** The most robots a match has (7 per team). */
   constexpr std::size_t maxRobots = 14;
-
-  /** The most actions a search evaluates (DefenderAction's five) and rollouts and points per rollout it holds. */
-  constexpr std::size_t maxSearchActions = 5;
-  constexpr std::size_t maxRollouts = 255;
-  constexpr std::size_t maxRolloutPoints = 255;
 
   /** The fixed payload sizes. */
   constexpr std::size_t eventPayloadSize = 19;

@@ -3,9 +3,8 @@
  */
 
 #include "MatchLogReader.h"
-#include "MatchLogCrc.h"
-#include "MatchLogError.h"
 #include "MatchLogPayload.h"
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <sys/stat.h>
@@ -13,12 +12,6 @@
 
 namespace
 {
-  std::uint32_t getU32(const unsigned char* bytes)
-  {
-    return static_cast<std::uint32_t>(bytes[0]) | static_cast<std::uint32_t>(bytes[1]) << 8 |
-      static_cast<std::uint32_t>(bytes[2]) << 16 | static_cast<std::uint32_t>(bytes[3]) << 24;
-  }
-
   std::string typeName(std::uint8_t type)
   {
     switch(type)
@@ -31,15 +24,13 @@ namespace
         return "event";
       case MatchLogFormat::endRecord:
         return "end";
-      case MatchLogFormat::searchRecord:
-        return "search";
       default:
         return "type " + std::to_string(type);
     }
   }
 }
 
-MatchLogReader::MatchLogReader(const std::string& path) : path(path)
+MatchLogReader::MatchLogReader(const std::string& path, const std::vector<std::uint8_t>& additions) : path(path), additionTypes(additions)
 {
   file.reset(std::fopen(path.c_str(), "rb"));
   if(!file)
@@ -50,7 +41,7 @@ MatchLogReader::MatchLogReader(const std::string& path) : path(path)
   size = static_cast<std::uint64_t>(info.st_size);
   std::setvbuf(file.get(), nullptr, _IOFBF, 1 << 16);
 
-  unsigned char fileHeader[MatchLogFormat::fileHeaderSize];
+  char fileHeader[MatchLogFormat::fileHeaderSize];
   const std::size_t available = size < sizeof(fileHeader) ? static_cast<std::size_t>(size) : sizeof(fileHeader);
   if(std::fread(fileHeader, 1, available, file.get()) != available)
     fail(0, std::string("cannot read (") + std::strerror(errno) + ")");
@@ -59,7 +50,7 @@ MatchLogReader::MatchLogReader(const std::string& path) : path(path)
     fail(0, "not a match log (the file does not start with \"MCSDALOG\")");
   if(available < sizeof(fileHeader))
     fail(0, "truncated: the file header at byte 0 needs " + std::to_string(sizeof(fileHeader)) + " bytes, the file ends at " + std::to_string(size));
-  const std::uint32_t version = getU32(fileHeader + MatchLogFormat::magicSize);
+  const std::uint32_t version = BinaryReader(fileHeader + MatchLogFormat::magicSize, 4, "the file header").u32();
   if(version != MatchLogFormat::version)
     fail(MatchLogFormat::magicSize, "unsupported format version " + std::to_string(version) + " (this program reads version " + std::to_string(MatchLogFormat::version) + ")");
   offset = sizeof(fileHeader);
@@ -68,12 +59,12 @@ MatchLogReader::MatchLogReader(const std::string& path) : path(path)
     fail(offset, "truncated: the header record is missing, the file ends at " + std::to_string(size));
   if(recordType != MatchLogFormat::headerRecord)
     fail(recordOffset, where() + ": a " + typeName(recordType) + " record before the header record");
-  decode(theHeader);
+  decodeOwn(theHeader);
 }
 
-MatchLog MatchLogReader::read(const std::string& path)
+MatchLog MatchLogReader::read(const std::string& path, const std::vector<std::uint8_t>& additions)
 {
-  MatchLogReader reader(path);
+  MatchLogReader reader(path, additions);
   MatchLog log;
   log.header = reader.header();
   for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
@@ -82,7 +73,7 @@ MatchLog MatchLogReader::read(const std::string& path)
     else if(type == MatchLogFormat::eventRecord)
       log.events.push_back(reader.event());
     else
-      log.searches.push_back(reader.search());
+      log.additions.push_back(reader.addition());
   log.end = reader.end();
   return log;
 }
@@ -98,18 +89,15 @@ MatchLogFormat::RecordType MatchLogReader::next()
       case MatchLogFormat::headerRecord:
         fail(recordOffset, where() + ": a second header record");
       case MatchLogFormat::frameRecord:
-        decode(theHeader.robots.size(), theFrame);
+        decodeOwn(theHeader.robots.size(), theFrame);
         ++frames;
         return MatchLogFormat::frameRecord;
       case MatchLogFormat::eventRecord:
-        decode(theEvent);
+        decodeOwn(theEvent);
         ++events;
         return MatchLogFormat::eventRecord;
-      case MatchLogFormat::searchRecord:
-        decode(theHeader.robots.size(), theSearch);
-        return MatchLogFormat::searchRecord;
       case MatchLogFormat::endRecord:
-        decode(theEnd);
+        decodeOwn(theEnd);
         if(theEnd.frames != frames || theEnd.events != events)
           fail(recordOffset, where() + ": the end record counts " + std::to_string(theEnd.frames) + " frames and " + std::to_string(theEnd.events) + " events, the file has " + std::to_string(frames) + " and " + std::to_string(events));
         if(offset != size)
@@ -117,7 +105,16 @@ MatchLogFormat::RecordType MatchLogReader::next()
         ended = true;
         break;
       default:
-        ++skipped; // A later addition to the format.
+        if(std::find(additionTypes.begin(), additionTypes.end(), recordType) == additionTypes.end())
+        {
+          ++skipped;
+          break;
+        }
+        theAddition.type = recordType;
+        theAddition.number = recordNumber;
+        theAddition.offset = recordOffset;
+        theAddition.payload.assign(record, MatchLogFormat::recordHeadSize, record.size() - MatchLogFormat::recordOverhead);
+        return static_cast<MatchLogFormat::RecordType>(recordType);
     }
   }
   return MatchLogFormat::endRecord;
@@ -135,8 +132,9 @@ bool MatchLogReader::readRecord()
   record.resize(MatchLogFormat::recordHeadSize);
   if(std::fread(record.data(), 1, MatchLogFormat::recordHeadSize, file.get()) != MatchLogFormat::recordHeadSize)
     fail(recordOffset, std::string("cannot read (") + std::strerror(errno) + ")");
-  recordType = record[0];
-  const std::uint32_t length = getU32(record.data() + 1);
+  BinaryReader head(record.data(), record.size(), "the record head");
+  recordType = head.u8();
+  const std::uint32_t length = head.u32();
   if(length > MatchLogFormat::maxPayloadLength)
     fail(recordOffset, where() + ": a payload length of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(MatchLogFormat::maxPayloadLength) + " (corrupted)");
   const std::uint64_t recordSize = MatchLogFormat::recordOverhead + length;
@@ -146,29 +144,32 @@ bool MatchLogReader::readRecord()
   const std::size_t rest = static_cast<std::size_t>(recordSize) - MatchLogFormat::recordHeadSize;
   if(std::fread(record.data() + MatchLogFormat::recordHeadSize, 1, rest, file.get()) != rest)
     fail(recordOffset, std::string("cannot read (") + std::strerror(errno) + ")");
-  const std::size_t checked = MatchLogFormat::recordHeadSize + length;
-  if(MatchLogCrc::compute(record.data(), checked) != getU32(record.data() + checked))
+  if(!endsWithCrc32(record.data(), record.size()))
     fail(recordOffset, where() + ": checksum mismatch (corrupted)");
   offset += recordSize;
   return true;
 }
 
-template<typename... Arguments> void MatchLogReader::decode(Arguments&&... arguments)
+template<typename... Arguments> void MatchLogReader::decodeOwn(Arguments&&... arguments)
 {
-  const std::size_t length = record.size() - MatchLogFormat::recordOverhead;
   try
   {
-    MatchLogPayload::decode(record.data() + MatchLogFormat::recordHeadSize, length, std::forward<Arguments>(arguments)...);
+    MatchLogPayload::decode(record.data() + MatchLogFormat::recordHeadSize, record.size() - MatchLogFormat::recordOverhead, std::forward<Arguments>(arguments)...);
   }
-  catch(const MatchLogPayload::Error& error)
+  catch(const BinaryReadError& error)
   {
-    fail(recordOffset + MatchLogFormat::recordHeadSize + error.offset, where() + ": " + error.what());
+    payloadFailure(path, recordNumber, recordOffset, error);
   }
 }
 
-std::string MatchLogReader::where() const
+void MatchLogReader::payloadFailure(const std::string& path, std::uint64_t number, std::uint64_t offset, const BinaryReadError& error)
 {
-  return "record " + std::to_string(recordNumber) + " at byte " + std::to_string(recordOffset);
+  throw MatchLogError(path, offset + MatchLogFormat::recordHeadSize + error.offset, where(number, offset) + ": " + error.what());
+}
+
+std::string MatchLogReader::where(std::uint64_t number, std::uint64_t offset)
+{
+  return "record " + std::to_string(number) + " at byte " + std::to_string(offset);
 }
 
 void MatchLogReader::fail(std::uint64_t at, const std::string& message) const

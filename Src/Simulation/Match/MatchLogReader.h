@@ -3,14 +3,17 @@
  *
  * Reads a match log (Docs/MatchLog.md), whole or record by record. Every problem (not a match
  * log, an unsupported version, a record cut short, a checksum mismatch, a malformed payload,
- * records out of order) throws a MatchLogError naming the byte where it was found. Records of
- * types this version does not know are checked and skipped.
+ * records out of order) throws a MatchLogError naming the byte where it was found. Additions
+ * (records of types other than the log's own) are checked and returned where the caller names
+ * their types, skipped otherwise.
  */
 
 #pragma once
 
 #include "MatchLogData.h"
+#include "MatchLogError.h"
 #include "MatchLogFormat.h"
+#include "Tools/Streams/BinaryRecord.h"
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -23,44 +26,59 @@ struct MatchLog
   MatchLogHeader header;
   std::vector<MatchLogFrame> frames;
   std::vector<MatchLogEvent> events; /**< In the order written */
-  std::vector<MatchLogSearch> searches; /**< In the order written */
+  std::vector<MatchLogRecord> additions; /**< Of the types the reader was given, in the order written */
   MatchLogEnd end;
 };
 
 class MatchLogReader
 {
 public:
-  /** Opens a log and reads its file header and header record; throws MatchLogError. */
-  explicit MatchLogReader(const std::string& path);
+  /**
+   * Opens a log and reads its file header and header record; throws MatchLogError. additions:
+   * the types of the additions next() returns (the others it skips).
+   */
+  explicit MatchLogReader(const std::string& path, const std::vector<std::uint8_t>& additions = {});
 
-  /** Reads a whole log; throws MatchLogError. */
-  static MatchLog read(const std::string& path);
+  /** Reads a whole log, keeping the additions of the given types; throws MatchLogError. */
+  static MatchLog read(const std::string& path, const std::vector<std::uint8_t>& additions = {});
+
+  /**
+   * Decodes an addition of the log at path: decode(const char* payload, std::size_t size)
+   * reads it (with a MatchLogPayload::reader); a BinaryReadError it throws is thrown again as
+   * the MatchLogError naming the record and the byte.
+   */
+  template<typename Decode> static auto decode(const std::string& path, const MatchLogRecord& record, Decode&& decode);
 
   const MatchLogHeader& header() const { return theHeader; }
 
   /**
-   * Reads up to the next frame, event, search or end record (skipping records of unknown types) and
-   * returns its type. After the end record, which is checked to be the last thing in the file,
-   * it returns endRecord again. Throws MatchLogError.
+   * Reads up to the next frame, event, end record or addition of a type the reader was given
+   * (skipping the other additions) and returns its type. After the end record, which is checked
+   * to be the last thing in the file, it returns endRecord again. Throws MatchLogError.
    */
   MatchLogFormat::RecordType next();
 
   const MatchLogFrame& frame() const { return theFrame; } /**< The last frame read */
   const MatchLogEvent& event() const { return theEvent; } /**< The last event read */
-  const MatchLogSearch& search() const { return theSearch; } /**< The last search read */
+  const MatchLogRecord& addition() const { return theAddition; } /**< The last addition read */
   const MatchLogEnd& end() const { return theEnd; } /**< Once next() has returned endRecord */
   std::uint64_t fileSize() const { return size; }
   std::size_t skippedRecords() const { return skipped; }
+  const std::string& fileName() const { return path; }
 
 private:
   /** Reads and checks the next record into record; false at the end of the file. */
   bool readRecord();
 
-  /** Decodes the payload of the current record, turning payload errors into MatchLogErrors. */
-  template<typename... Arguments> void decode(Arguments&&... arguments);
+  /** Decodes the payload of the current record, one of the log's own, turning payload errors into MatchLogErrors. */
+  template<typename... Arguments> void decodeOwn(Arguments&&... arguments);
 
-  /** "record N at byte X" of the current record. */
-  std::string where() const;
+  /** The MatchLogError of a payload error in record number at byte offset. */
+  [[noreturn]] static void payloadFailure(const std::string& path, std::uint64_t number, std::uint64_t offset, const BinaryReadError& error);
+
+  /** "record N at byte X". */
+  static std::string where(std::uint64_t number, std::uint64_t offset);
+  std::string where() const { return where(recordNumber, recordOffset); }
 
   [[noreturn]] void fail(std::uint64_t at, const std::string& message) const;
 
@@ -76,14 +94,27 @@ private:
   std::uint64_t recordOffset = 0; /**< Where the current record starts */
   std::uint64_t recordNumber = 0; /**< of the current record, the header record is 1 */
   std::uint8_t recordType = 0;
-  std::vector<unsigned char> record; /**< The current record: type, length, payload, CRC */
+  std::vector<std::uint8_t> additionTypes; /**< The additions next() returns */
+  std::string record; /**< The current record: type, length, payload, CRC */
   MatchLogHeader theHeader;
   MatchLogFrame theFrame;
   MatchLogEvent theEvent;
-  MatchLogSearch theSearch;
+  MatchLogRecord theAddition;
   MatchLogEnd theEnd;
   std::uint64_t frames = 0;
   std::uint64_t events = 0;
   std::size_t skipped = 0;
   bool ended = false;
 };
+
+template<typename Decode> auto MatchLogReader::decode(const std::string& path, const MatchLogRecord& record, Decode&& decode)
+{
+  try
+  {
+    return decode(record.payload.data(), record.payload.size());
+  }
+  catch(const BinaryReadError& error)
+  {
+    payloadFailure(path, record.number, record.offset, error);
+  }
+}

@@ -3,8 +3,8 @@
  */
 
 #include "MatchLogWriter.h"
-#include "MatchLogCrc.h"
 #include "MatchLogPayload.h"
+#include "Tools/Streams/BinaryRecord.h"
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,13 +14,13 @@
 #include <stdexcept>
 #include <unistd.h>
 
-MatchLogWriter::MatchLogWriter(const std::string& path, const MatchLogHeader& header) : finalPath(path), temporaryPath(path + ".part"), robots(header.robots.size())
+MatchLogWriter::MatchLogWriter(const std::string& path, const MatchLogHeader& header) : finalPath(path), temporaryPath(path + ".part"), robotCount(header.robots.size())
 {
   buffer.reserve(MatchLogFormat::flushSize * 2);
-  buffer.insert(buffer.end(), MatchLogFormat::magic, MatchLogFormat::magic + MatchLogFormat::magicSize);
-  for(int i = 0; i < 4; ++i)
-    buffer.push_back(static_cast<unsigned char>(MatchLogFormat::version >> (8 * i)));
-  append(MatchLogFormat::headerRecord, header);
+  BinaryWriter out(buffer);
+  out.bytes(MatchLogFormat::magic, MatchLogFormat::magicSize);
+  out.u32(MatchLogFormat::version);
+  append(MatchLogFormat::headerRecord, [&](std::string& payload) { MatchLogPayload::append(payload, header); });
 
   fd = ::open(temporaryPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if(fd < 0)
@@ -48,14 +48,13 @@ MatchLogWriter::~MatchLogWriter()
 void MatchLogWriter::write(const MatchLogFrame& frame)
 {
   checkWritable();
-  if(frame.robots.size() != robots)
-    throw std::invalid_argument(finalPath + ": a frame with " + std::to_string(frame.robots.size()) + " robots, the header names " + std::to_string(robots));
+  if(frame.robots.size() != robotCount)
+    throw std::invalid_argument(finalPath + ": a frame with " + std::to_string(frame.robots.size()) + " robots, the header names " + std::to_string(robotCount));
   if(frameCount == std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument(finalPath + ": too many frames");
-  append(MatchLogFormat::frameRecord, frame);
+  append(MatchLogFormat::frameRecord, [&](std::string& payload) { MatchLogPayload::append(payload, frame); });
   ++frameCount;
-  if(buffer.size() >= MatchLogFormat::flushSize)
-    flush();
+  flushIfFull();
 }
 
 void MatchLogWriter::write(const MatchLogEvent& event)
@@ -63,21 +62,19 @@ void MatchLogWriter::write(const MatchLogEvent& event)
   checkWritable();
   if(eventCount == std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument(finalPath + ": too many events");
-  append(MatchLogFormat::eventRecord, event);
+  append(MatchLogFormat::eventRecord, [&](std::string& payload) { MatchLogPayload::append(payload, event); });
   ++eventCount;
-  if(buffer.size() >= MatchLogFormat::flushSize)
-    flush();
+  flushIfFull();
 }
 
-void MatchLogWriter::write(const MatchLogSearch& search)
+void MatchLogWriter::write(std::uint8_t type, const Encode& encode)
 {
   checkWritable();
-  if(search.robot >= robots)
-    throw std::invalid_argument(finalPath + ": a search of robot index " + std::to_string(search.robot) + ", the header names " + std::to_string(robots) + " robots");
-  append(MatchLogFormat::searchRecord, search);
-  ++searchCount;
-  if(buffer.size() >= MatchLogFormat::flushSize)
-    flush();
+  if(!MatchLogFormat::isAddition(type))
+    throw std::invalid_argument(finalPath + ": type " + std::to_string(type) + " is one of the log's own records, not an addition");
+  append(type, encode);
+  ++additionCount;
+  flushIfFull();
 }
 
 void MatchLogWriter::close(std::uint32_t time, const std::uint8_t score[2])
@@ -89,7 +86,7 @@ void MatchLogWriter::close(std::uint32_t time, const std::uint8_t score[2])
   end.time = time;
   end.score[0] = score[0];
   end.score[1] = score[1];
-  append(MatchLogFormat::endRecord, end);
+  append(MatchLogFormat::endRecord, [&](std::string& payload) { MatchLogPayload::append(payload, end); });
   flush();
   if(::fsync(fd) != 0)
     fail(temporaryPath, "cannot sync");
@@ -111,31 +108,31 @@ void MatchLogWriter::close(std::uint32_t time, const std::uint8_t score[2])
   }
 }
 
-template<typename T> void MatchLogWriter::append(MatchLogFormat::RecordType type, const T& data)
+void MatchLogWriter::append(std::uint8_t type, const Encode& encode)
 {
-  const std::size_t start = buffer.size();
-  buffer.push_back(type);
-  buffer.resize(start + MatchLogFormat::recordHeadSize);
+  payload.clear();
   try
   {
-    MatchLogPayload::append(buffer, data);
+    encode(payload);
   }
   catch(const std::invalid_argument& error)
   {
-    buffer.resize(start);
     throw std::invalid_argument(finalPath + ": " + error.what());
   }
-  const std::size_t length = buffer.size() - start - MatchLogFormat::recordHeadSize;
-  if(length > MatchLogFormat::maxPayloadLength)
-  {
-    buffer.resize(start);
-    throw std::invalid_argument(finalPath + ": a record of " + std::to_string(length) + " bytes is too long");
-  }
-  for(int i = 0; i < 4; ++i)
-    buffer[start + 1 + i] = static_cast<unsigned char>(length >> (8 * i));
-  const std::uint32_t crc = MatchLogCrc::compute(buffer.data() + start, buffer.size() - start);
-  for(int i = 0; i < 4; ++i)
-    buffer.push_back(static_cast<unsigned char>(crc >> (8 * i)));
+  if(payload.size() > MatchLogFormat::maxPayloadLength)
+    throw std::invalid_argument(finalPath + ": a record of " + std::to_string(payload.size()) + " bytes is too long");
+  const std::size_t start = buffer.size();
+  BinaryWriter out(buffer);
+  out.u8(type);
+  out.u32(static_cast<std::uint32_t>(payload.size()));
+  out.bytes(payload);
+  out.crc32(start);
+}
+
+void MatchLogWriter::flushIfFull()
+{
+  if(buffer.size() >= MatchLogFormat::flushSize)
+    flush();
 }
 
 void MatchLogWriter::checkWritable() const

@@ -11,8 +11,8 @@
 #include "MatchLogData.h"
 #include "MatchLogFormat.h"
 #include <cstdint>
+#include <functional>
 #include <string>
-#include <vector>
 
 class MatchLogWriter
 {
@@ -38,8 +38,16 @@ public:
    */
   void write(const MatchLogFrame& frame);
   void write(const MatchLogEvent& event);
-  /** A search's learner must be one of the header's robots. */
-  void write(const MatchLogSearch& search);
+
+  /** Appends its payload to the buffer it is given; throws std::invalid_argument for data it cannot encode. */
+  using Encode = std::function<void(std::string& payload)>;
+
+  /**
+   * Append an addition, a record of a type other than the log's own (MatchLogFormat::isAddition),
+   * e.g. an MCSDA search (Learning/SearchLog/SearchLog.h). If encode throws
+   * std::invalid_argument, nothing is written and its message is thrown again after the path.
+   */
+  void write(std::uint8_t type, const Encode& encode);
 
   /**
    * Writes the end record (the counts of frames and events, the final time and score), flushes,
@@ -51,12 +59,16 @@ public:
   const std::string& partPath() const { return temporaryPath; }
   std::uint32_t frames() const { return frameCount; }
   std::uint32_t events() const { return eventCount; }
-  std::uint32_t searches() const { return searchCount; }
+  std::uint32_t additions() const { return additionCount; }
+  std::size_t robots() const { return robotCount; } /**< The number of robots the header names */
   bool closed() const { return isClosed; }
 
 private:
   /** Append one record (type, length, payload, CRC) to the buffer. */
-  template<typename T> void append(MatchLogFormat::RecordType type, const T& data);
+  void append(std::uint8_t type, const Encode& encode);
+
+  /** Hands the buffer to the system once it holds MatchLogFormat::flushSize bytes. */
+  void flushIfFull();
 
   /** Throws std::logic_error after close(), std::runtime_error after a failed write. */
   void checkWritable() const;
@@ -70,11 +82,12 @@ private:
   std::string finalPath;
   std::string temporaryPath;
   int fd = -1;
-  std::size_t robots; /**< The number of robots every frame has */
-  std::vector<unsigned char> buffer;
+  std::size_t robotCount; /**< The number of robots every frame has */
+  std::string buffer;
+  std::string payload; /**< Of the record being appended */
   std::uint32_t frameCount = 0;
   std::uint32_t eventCount = 0;
-  std::uint32_t searchCount = 0;
+  std::uint32_t additionCount = 0;
   bool isClosed = false;
   bool failed = false;
 };

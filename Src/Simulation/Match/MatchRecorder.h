@@ -4,7 +4,8 @@
  * Writes a match log while a match is played: the header from the match's setup, after each
  * step its events, and after each step that began with a behaviour frame one frame (the game,
  * the ball, every robot's true pose, phase, penalty, requested motion, activity, MCSDA action
- * and the deepest card it played), and the MCSDA searches it is given. Closing writes the end record and moves the log to its name.
+ * and the deepest card it played), and the additions it is given (e.g. MCSDA searches,
+ * Learning/SearchLog/SearchLog.h). Closing writes the end record and moves the log to its name.
  */
 
 #pragma once
@@ -26,8 +27,8 @@ public:
   /** Records what the last Match::step() did. */
   void record(const Match& match);
 
-  /** Adds the Monte Carlo search of an MCSDA decision (anywhere before close()). */
-  void record(const MatchLogSearch& search) { writer.write(search); }
+  /** The log being written, for additions (anywhere before close()). */
+  MatchLogWriter& log() { return writer; }
 
   /** Ends the log and gives it its name. Without close(), nothing is left under the name. */
   void close(const Match& match);

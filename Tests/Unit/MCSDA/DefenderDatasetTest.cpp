@@ -6,7 +6,7 @@
  */
 
 #include "Learning/Dataset/DefenderDataset.h"
-#include "Simulation/Match/MatchLogCrc.h"
+#include "Tools/Streams/Crc32.h"
 #include <gtest/gtest.h>
 #include <cstring>
 #include <filesystem>
@@ -46,7 +46,7 @@ namespace
   /** The bytes with the CRC recomputed (to reach the checks behind it). */
   std::string resealed(std::string bytes)
   {
-    const std::uint32_t crc = MatchLogCrc::compute(bytes.data(), bytes.size() - 4);
+    const std::uint32_t crc = Crc32::compute(bytes.data(), bytes.size() - 4);
     std::memcpy(&bytes[bytes.size() - 4], &crc, 4);
     return bytes;
   }

@@ -5,7 +5,6 @@
  */
 
 #include "MatchLogTestSupport.h"
-#include "Simulation/Match/MatchLogCrc.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogFormat.h"
 #include "Simulation/Match/MatchLogPayload.h"
@@ -252,13 +251,6 @@ namespace
 
 }
 
-TEST(MatchLogCrcTest, MatchesTheStandardCheckValue)
-{
-  EXPECT_EQ(MatchLogCrc::compute("123456789", 9), 0xCBF43926u);
-  EXPECT_EQ(MatchLogCrc::compute("", 0), 0u);
-  EXPECT_EQ(MatchLogCrc::compute("The quick brown fox jumps over the lazy dog", 43), 0x414FA339u);
-}
-
 TEST(MatchLogTest, RoundTripKeepsEveryField)
 {
   const MatchLogFiles files;
@@ -369,15 +361,15 @@ TEST(MatchLogTest, BytesAreAsDocumented)
   EXPECT_EQ(headerRecord.substr(13, 8), Bytes(8, '\0')); // Two empty strings.
   EXPECT_EQ(headerRecord.substr(21, 12), Bytes("\x0a\x00\x00\x00\x1e\x00\x00\x00\xc0\x27\x09\x00", 12)); // 10 ms, 30 Hz, 600000 ms
   EXPECT_EQ(headerRecord.substr(33, 9), Bytes("\x02\x01\x04\x03\x00\x00\x00\x00\x00", 9)); // Team numbers, 0 robots, empty created.
-  EXPECT_EQ(headerRecord.substr(42), u32(MatchLogCrc::compute(headerRecord.data(), 42)));
+  EXPECT_EQ(headerRecord.substr(42), u32(Crc32::compute(headerRecord.data(), 42)));
   const Bytes eventRecord = log.substr(58, 28);
   EXPECT_EQ(eventRecord.substr(0, 24), Bytes("\x03\x13\x00\x00\x00"
                                              "\x04\x03\x02\x01\x01\x03\xff\xfe\xff\xff\xff\x00\x00\x80\x3f\x00\x00\x20\xc0",
                                          24));
-  EXPECT_EQ(eventRecord.substr(24), u32(MatchLogCrc::compute(eventRecord.data(), 24)));
+  EXPECT_EQ(eventRecord.substr(24), u32(Crc32::compute(eventRecord.data(), 24)));
   const Bytes end = log.substr(86);
   EXPECT_EQ(end.substr(0, 19), Bytes("\x04\x0e\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x0d\x0c\x0b\x0a\x07\x09", 19));
-  EXPECT_EQ(end.substr(19), u32(MatchLogCrc::compute(end.data(), 19)));
+  EXPECT_EQ(end.substr(19), u32(Crc32::compute(end.data(), 19)));
 }
 
 TEST(MatchLogWriterTest, WritesToThePartFileUntilClose)
@@ -636,6 +628,52 @@ TEST(MatchLogReaderTest, UnknownRecordWithAGoodChecksumIsSkipped)
   corrupted[starts[1] + 7] ^= 1;
   writeBytes(files.path("corrupted.log"), corrupted);
   EXPECT_EQ(readError(files.path("corrupted.log")).message(), "record 2 at byte " + std::to_string(starts[1]) + ": checksum mismatch (corrupted)");
+}
+
+TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
+{
+  const MatchLogFiles files;
+  const std::string path = files.path("additions.log");
+  {
+    MatchLogWriter writer(path, makeHeader(2));
+    writer.write(makeFrame(0, 2));
+    writer.write(200, [](std::string& payload) { payload += "annotation"; });
+    EXPECT_THROW(writer.write(MatchLogFormat::frameRecord, [](std::string&) {}), std::invalid_argument);
+    const auto refuse = [](std::string& payload) {
+      payload += "half";
+      throw std::invalid_argument("refused");
+    };
+    EXPECT_THROW(writer.write(201, refuse), std::invalid_argument);
+    EXPECT_EQ(writer.additions(), 1u);
+    const std::uint8_t score[2] = {0, 0};
+    writer.close(10, score);
+  }
+  const MatchLog named = MatchLogReader::read(path, {200, 201});
+  ASSERT_EQ(named.additions.size(), 1u) << "nothing of the refused addition was written";
+  const MatchLogRecord& annotation = named.additions[0];
+  EXPECT_EQ(annotation.type, 200);
+  EXPECT_EQ(annotation.number, 3u);
+  EXPECT_EQ(annotation.payload, "annotation");
+  EXPECT_TRUE(MatchLogReader::read(path).additions.empty());
+  MatchLogReader skipping(path);
+  while(skipping.next() != MatchLogFormat::endRecord)
+    continue;
+  EXPECT_EQ(skipping.skippedRecords(), 1u);
+
+  // A decoder's error names the file, the record and the byte.
+  try
+  {
+    MatchLogReader::decode(path, annotation, [](const char* data, std::size_t size) {
+      BinaryReader in = MatchLogPayload::reader(data, size, "annotation", "its text");
+      return in.u64() + in.u64();
+    });
+    ADD_FAILURE() << "decoded";
+  }
+  catch(const MatchLogError& error)
+  {
+    EXPECT_EQ(error.message(), "record 3 at byte " + std::to_string(annotation.offset) + ": the annotation payload (10 bytes) ends inside its text");
+    EXPECT_EQ(error.offset(), annotation.offset + 5 + 8);
+  }
 }
 
 TEST(MatchLogReaderTest, MalformedPayloadsAreNamed)

@@ -9,9 +9,9 @@
 #pragma once
 
 #include "Unit/CommandTestSupport.h"
-#include "Simulation/Match/MatchLogCrc.h"
 #include "Simulation/Match/MatchLogFormat.h"
 #include "Simulation/Match/MatchLogPayload.h"
+#include "Tools/Streams/Crc32.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
@@ -59,14 +59,14 @@ namespace MatchLogTestSupport
   inline Bytes makeRecord(std::uint8_t type, const Bytes& payload)
   {
     Bytes record = Bytes(1, static_cast<char>(type)) + u32(static_cast<std::uint32_t>(payload.size())) + payload;
-    return record + u32(MatchLogCrc::compute(record.data(), record.size()));
+    return record + u32(Crc32::compute(record.data(), record.size()));
   }
 
   template<typename T> Bytes payloadOf(const T& data)
   {
-    std::vector<unsigned char> out;
+    Bytes out;
     MatchLogPayload::append(out, data);
-    return Bytes(out.begin(), out.end());
+    return out;
   }
 
   inline Bytes fileHeader(std::uint32_t version = MatchLogFormat::version) { return Bytes(MatchLogFormat::magic, 8) + u32(version); }

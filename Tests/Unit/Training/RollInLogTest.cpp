@@ -7,8 +7,8 @@
  * training; a log that cannot be written stops the iteration without changing the trainer.
  */
 
+#include "Learning/SearchLog/SearchLog.h"
 #include "Learning/Training/MCSDATrainer.h"
-#include "Simulation/Match/MatchLogReader.h"
 #include "TrainingTestSupport.h"
 #include <cmath>
 #include <filesystem>
@@ -64,6 +64,15 @@ namespace
     return content.str();
   }
 
+  /** A recorded roll-in read whole, with its searches. */
+  struct RecordedLog
+  {
+    explicit RecordedLog(const std::string& path) : match(SearchLog::read(path, searches)) {}
+
+    std::vector<MatchLogSearch> searches;
+    MatchLog match;
+  };
+
   const MatchLogFrame* frameAt(const MatchLog& log, std::uint32_t time)
   {
     for(const MatchLogFrame& frame : log.frames)
@@ -73,7 +82,7 @@ namespace
   }
 
   /** Checks a recorded roll-in against the trainer that recorded it (its last iteration). */
-  void expectLogMatchesTheIteration(const MatchLog& log, const MCSDATrainer& trainer, const MCSDAParameters& parameters)
+  void expectLogMatchesTheIteration(const RecordedLog& log, const MCSDATrainer& trainer, const MCSDAParameters& parameters)
   {
     const int learner = model().robotIndex(0, model().match.defenderNumber);
     ASSERT_EQ(log.searches.size(), trainer.lastStates().size());
@@ -88,7 +97,7 @@ namespace
       EXPECT_EQ(search.best, values.best) << "the search's best action is the label";
       const DefenderSample& label = trainer.dataset()[trainer.dataset().size() - trainer.lastStates().size() + s];
       EXPECT_EQ(search.best, label.action);
-      const MatchLogFrame* frame = frameAt(log, search.time);
+      const MatchLogFrame* frame = frameAt(log.match, search.time);
       ASSERT_NE(frame, nullptr) << "a frame at every decision";
       EXPECT_EQ(search.policyAction, frame->robots[learner].action) << "the policy's action is the one the learner played";
       std::size_t evaluated = 0;
@@ -118,7 +127,7 @@ namespace
   }
 
   /** The mean first step of an action's rollouts over all searches (world frame, mm). */
-  Vector2f meanFirstStep(const MatchLog& log, DefenderAction::Action of)
+  Vector2f meanFirstStep(const RecordedLog& log, DefenderAction::Action of)
   {
     Vector2f sum = Vector2f::Zero();
     int count = 0;
@@ -146,9 +155,9 @@ TEST(RollInLogTest, HoldsTheSearchOfEveryLabelledStateAndLeavesTheTrainingAsItIs
     const MCSDATrainer::RollInLog log = {folder.path("iteration" + std::to_string(i) + ".log"), configDirectory() + "/Scenes/Game5vs5.ros2", "test"};
     logged.iterate(&log);
     plain.iterate();
-    const MatchLog read = MatchLogReader::read(log.path);
-    EXPECT_EQ(read.header.scene, log.scene);
-    EXPECT_EQ(read.header.created, "test");
+    const RecordedLog read(log.path);
+    EXPECT_EQ(read.match.header.scene, log.scene);
+    EXPECT_EQ(read.match.header.created, "test");
     expectLogMatchesTheIteration(read, logged, parameters);
     for(const ActionValues& values : logged.lastValues())
       for(const std::vector<RolloutTrace>& traces : values.traces)
@@ -163,7 +172,7 @@ TEST(RollInLogTest, HoldsTheSearchOfEveryLabelledStateAndLeavesTheTrainingAsItIs
   EXPECT_EQ(logged.checkpoint().meanValues, plain.checkpoint().meanValues);
 
   // The moves go where their actions point (the first team plays towards +x).
-  const MatchLog second = MatchLogReader::read(folder.path("iteration2.log"));
+  const RecordedLog second(folder.path("iteration2.log"));
   EXPECT_GT(meanFirstStep(second, DefenderAction::moveUp).x(), 40.f);
   EXPECT_LT(meanFirstStep(second, DefenderAction::moveDown).x(), -40.f);
   EXPECT_LT(meanFirstStep(second, DefenderAction::stand).norm(), 1.f);
@@ -179,7 +188,7 @@ TEST(RollInLogTest, FullSimulatorRolloutsAreRecordedToo)
   trainer.start(demonstrations());
   const MCSDATrainer::RollInLog log = {folder.path("full.log"), configDirectory() + "/Scenes/Game5vs5.ros2", "full"};
   trainer.iterate(&log);
-  const MatchLog read = MatchLogReader::read(log.path);
+  const RecordedLog read(log.path);
   expectLogMatchesTheIteration(read, trainer, parameters);
   // The simulated walk keeps some of the speed it had (so stand moves too); each move adds its own direction.
   const Vector2f stand = meanFirstStep(read, DefenderAction::stand);

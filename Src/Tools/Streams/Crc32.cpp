@@ -1,8 +1,8 @@
 /**
- * @file Simulation/Match/MatchLogCrc.cpp
+ * @file Tools/Streams/Crc32.cpp
  */
 
-#include "MatchLogCrc.h"
+#include "Crc32.h"
 #include <array>
 
 namespace
@@ -24,7 +24,7 @@ namespace
   constexpr std::array<std::uint32_t, 256> table = makeTable();
 }
 
-std::uint32_t MatchLogCrc::compute(const void* data, std::size_t size)
+std::uint32_t Crc32::compute(const void* data, std::size_t size)
 {
   const unsigned char* bytes = static_cast<const unsigned char*>(data);
   std::uint32_t crc = 0xFFFFFFFFu;

@@ -1,16 +1,15 @@
 /**
- * @file MatchLogSearchTest.cpp
+ * @file SearchLogTest.cpp
  *
- * Tests of the search records of the match log (Docs/MatchLog.md, type 5): the Monte Carlo search
- * of an MCSDA decision written, read back, refused when malformed, summarised (SearchSummary) and
- * counted by mcsda log info.
+ * Tests of the search records, MCSDA's addition to the match log (Docs/MatchLog.md, type 5): the
+ * Monte Carlo search of an MCSDA decision written, read back, refused when malformed, summarised
+ * (SearchSummary) and counted by mcsda log info.
  */
 
-#include "MatchLogTestSupport.h"
+#include "Learning/SearchLog/SearchLog.h"
+#include "Learning/SearchLog/SearchSummary.h"
 #include "Simulation/Match/MatchLogError.h"
-#include "Simulation/Match/MatchLogReader.h"
-#include "Simulation/Match/SearchSummary.h"
-#include "Simulation/Match/MatchLogWriter.h"
+#include "Unit/Match/MatchLogTestSupport.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <limits>
@@ -102,6 +101,14 @@ namespace
     }
   }
 
+  /** The payload of a search in a log of two robots. */
+  Bytes searchPayload(const MatchLogSearch& search)
+  {
+    Bytes payload;
+    SearchRecordPayload::append(payload, search, 2);
+    return payload;
+  }
+
   /** A whole log: header, one frame, the given records, the end record. */
   Bytes logWith(const Bytes& records, int robots = 2)
   {
@@ -114,7 +121,8 @@ namespace
   {
     try
     {
-      MatchLogReader::read(path);
+      std::vector<MatchLogSearch> searches;
+      SearchLog::read(path, searches);
     }
     catch(const MatchLogError& error)
     {
@@ -124,7 +132,7 @@ namespace
   }
 }
 
-TEST(MatchLogSearchTest, SearchesRoundTripBetweenFramesAndEvents)
+TEST(SearchLogTest, SearchesRoundTripBetweenFramesAndEvents)
 {
   const MatchLogFiles files;
   const std::string path = files.path("search.log");
@@ -133,35 +141,36 @@ TEST(MatchLogSearchTest, SearchesRoundTripBetweenFramesAndEvents)
     MatchLogWriter writer(path, header(3));
     writer.write(frame(0, 3));
     writer.write(frame(33, 3));
-    writer.write(first);
+    SearchLog::write(writer, first);
     MatchLogEvent event;
     event.time = 40;
     writer.write(event);
     writer.write(frame(66, 3));
-    writer.write(second);
-    EXPECT_EQ(writer.searches(), 2u);
+    SearchLog::write(writer, second);
+    EXPECT_EQ(writer.additions(), 2u);
     const std::uint8_t score[2] = {0, 0};
     writer.close(70, score);
   }
-  MatchLogReader reader(path);
-  std::vector<MatchLogFormat::RecordType> types;
+  MatchLogReader reader(path, {SearchRecordPayload::type});
+  std::vector<int> types;
   for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
     types.push_back(type);
-  EXPECT_EQ(types, (std::vector<MatchLogFormat::RecordType>{MatchLogFormat::frameRecord, MatchLogFormat::frameRecord, MatchLogFormat::searchRecord, MatchLogFormat::eventRecord, MatchLogFormat::frameRecord, MatchLogFormat::searchRecord}));
+  EXPECT_EQ(types, (std::vector<int>{MatchLogFormat::frameRecord, MatchLogFormat::frameRecord, SearchRecordPayload::type, MatchLogFormat::eventRecord, MatchLogFormat::frameRecord, SearchRecordPayload::type}));
   EXPECT_EQ(reader.skippedRecords(), 0u);
   // The end record counts frames and events only, as in version 1.
   EXPECT_EQ(reader.end().frames, 3u);
   EXPECT_EQ(reader.end().events, 1u);
 
-  const MatchLog log = MatchLogReader::read(path);
-  ASSERT_EQ(log.searches.size(), 2u);
-  expectEqual(log.searches[0], first);
-  expectEqual(log.searches[1], second);
+  std::vector<MatchLogSearch> searches;
+  const MatchLog log = SearchLog::read(path, searches);
+  ASSERT_EQ(searches.size(), 2u);
+  expectEqual(searches[0], first);
+  expectEqual(searches[1], second);
   EXPECT_EQ(log.frames.size(), 3u);
   EXPECT_EQ(log.events.size(), 1u);
 }
 
-TEST(MatchLogSearchTest, BytesAreAsDocumented)
+TEST(SearchLogTest, BytesAreAsDocumented)
 {
   // The example of Docs/MatchLog.md: time 500, iteration 2, robot 1, policy 3, best 0; one action
   // (stand, value 1.5) with one rollout (value 1.5) of one point: learner (1, -2), ball (0.5, 4).
@@ -175,7 +184,7 @@ TEST(MatchLogSearchTest, BytesAreAsDocumented)
   stand.value = 1.5f;
   stand.rollouts.push_back({1.5f, {{1.f, -2.f}}, {{0.5f, 4.f}}});
   example.actions.push_back(stand);
-  const Bytes payload = payloadOf(example);
+  const Bytes payload = searchPayload(example);
   EXPECT_EQ(payload, Bytes("\xF4\x01\x00\x00"
                            "\x02\x00"
                            "\x01\x03\x00\x01"
@@ -185,7 +194,7 @@ TEST(MatchLogSearchTest, BytesAreAsDocumented)
                        37));
 }
 
-TEST(MatchLogSearchTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
+TEST(SearchLogTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
 {
   const MatchLogFiles files;
   const std::string path = files.path("refused.log");
@@ -194,7 +203,7 @@ TEST(MatchLogSearchTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
   const auto refused = [&](const MatchLogSearch& bad, const std::string& message) {
     try
     {
-      writer.write(bad);
+      SearchLog::write(writer, bad);
       ADD_FAILURE() << "written: " << message;
     }
     catch(const std::invalid_argument& error)
@@ -232,17 +241,19 @@ TEST(MatchLogSearchTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
   const std::uint8_t score[2] = {0, 0};
   writer.close(10, score);
   // Nothing of the refused searches reached the file.
-  EXPECT_TRUE(MatchLogReader::read(path).searches.empty());
-  EXPECT_EQ(writer.searches(), 0u);
+  std::vector<MatchLogSearch> searches;
+  SearchLog::read(path, searches);
+  EXPECT_TRUE(searches.empty());
+  EXPECT_EQ(writer.additions(), 0u);
 }
 
-TEST(MatchLogSearchTest, MalformedSearchPayloadsAreNamed)
+TEST(SearchLogTest, MalformedSearchPayloadsAreNamed)
 {
   const MatchLogFiles files;
   const std::string path = files.path("malformed.log");
-  const Bytes good = payloadOf(search(0, 2, 1, 2));
+  const Bytes good = searchPayload(search(0, 2, 1, 2));
   const auto message = [&](const Bytes& payload) {
-    writeBytes(path, logWith(makeRecord(MatchLogFormat::searchRecord, payload)));
+    writeBytes(path, logWith(makeRecord(SearchRecordPayload::type, payload)));
     return readError(path);
   };
   const std::size_t searchAt = 12 + makeRecord(1, payloadOf(header(2))).size() + makeRecord(2, payloadOf(frame(0, 2))).size();
@@ -259,22 +270,24 @@ TEST(MatchLogSearchTest, MalformedSearchPayloadsAreNamed)
   best[8] = 3;
   EXPECT_EQ(message(best), where + "a search whose best action 3 is not one it evaluated");
   // The good payload reads.
-  writeBytes(path, logWith(makeRecord(MatchLogFormat::searchRecord, good)));
-  EXPECT_EQ(MatchLogReader::read(path).searches.size(), 1u);
+  writeBytes(path, logWith(makeRecord(SearchRecordPayload::type, good)));
+  std::vector<MatchLogSearch> searches;
+  SearchLog::read(path, searches);
+  EXPECT_EQ(searches.size(), 1u);
 }
 
-TEST(MatchLogSearchTest, LogInfoCountsTheSearches)
+TEST(SearchLogTest, LogInfoCountsTheSearches)
 {
   const MatchLogFiles files;
   const std::string path = files.path("info.log");
-  writeBytes(path, logWith(makeRecord(MatchLogFormat::searchRecord, payloadOf(search(1250, 5, 8, 4))) + makeRecord(MatchLogFormat::searchRecord, payloadOf(search(1750, 3, 8, 4)))));
+  writeBytes(path, logWith(makeRecord(SearchRecordPayload::type, searchPayload(search(1250, 5, 8, 4))) + makeRecord(SearchRecordPayload::type, searchPayload(search(1750, 3, 8, 4)))));
   std::string out, err;
   EXPECT_EQ(runLog({"info", path}, out, err), 0) << err;
   EXPECT_NE(out.find("MCSDA searches: 2 decisions at 1.25 s to 1.75 s (match time), 64 rollouts\n"), std::string::npos) << out;
   EXPECT_EQ(out.find("skipped records"), std::string::npos) << out;
 }
 
-TEST(MatchLogSearchTest, TheSummaryCountsFollowedDecisionsAndTheValueLost)
+TEST(SearchLogTest, TheSummaryCountsFollowedDecisionsAndTheValueLost)
 {
   SearchSummary summary;
   EXPECT_EQ(summary.followedShare(), 0.0);

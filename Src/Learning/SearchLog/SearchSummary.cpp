@@ -1,5 +1,5 @@
 /**
- * @file Simulation/Match/SearchSummary.cpp
+ * @file Learning/SearchLog/SearchSummary.cpp
  */
 
 #include "SearchSummary.h"

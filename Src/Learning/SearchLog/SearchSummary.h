@@ -1,5 +1,5 @@
 /**
- * @file Simulation/Match/SearchSummary.h
+ * @file Learning/SearchLog/SearchSummary.h
  *
  * What a series of MCSDA searches says of the policy that made the decisions: how many there were
  * and when, how often the policy chose the search's best action, and what it gave up in value
@@ -8,7 +8,7 @@
 
 #pragma once
 
-#include "MatchLogData.h"
+#include "Simulation/Match/MatchLogSearch.h"
 #include <cstddef>
 #include <cstdint>
 
