@@ -1,5 +1,5 @@
 # mcsda: Monte Carlo Search with Data Aggregation for B-Human-style SPL code.
-# Three rings, each its own target (see Docs/Architecture.md):
+# Three rings (see Docs/Architecture.md; Make/checkIncludes.cmake enforces what each may include):
 #   mcsda_plugin  ring 1, files a team copies into its B-Human 2021 tree (C++17, host API + Eigen only)
 #   mcsda_host    ring 2, our implementation of the B-Human 2021 API plus baseline behaviour
 #   mcsda_tools   ring 3, everything around it (simulation, learning, command line)
@@ -82,13 +82,15 @@ target_link_libraries(mcsda_host PUBLIC mcsda_api)
 add_library(mcsda_plugin OBJECT ${MCSDA_PLUGIN_SOURCES} ${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt)
 target_link_libraries(mcsda_plugin PUBLIC mcsda_api)
 set_target_properties(mcsda_plugin PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF LINKER_LANGUAGE CXX)
-# The build fails when a plugin file includes anything beyond host API, Eigen and std.
-add_custom_target(mcsda_plugin_include_check ALL
+# The build fails when a file includes what its ring may not (Docs/Architecture.md), or a plugin
+# file anything beyond host API, Eigen and std.
+add_custom_target(mcsda_include_check ALL
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DMANIFEST=${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt
-          -P ${CMAKE_SOURCE_DIR}/Make/checkPluginIncludes.cmake
-  COMMENT "Checking that plugin files include only the host API, Eigen and the standard library"
+          -P ${CMAKE_SOURCE_DIR}/Make/checkIncludes.cmake
+  COMMENT "Checking every ring's include rule"
   VERBATIM)
-add_dependencies(mcsda_plugin mcsda_plugin_include_check)
+add_dependencies(mcsda_plugin mcsda_include_check)
+add_dependencies(mcsda_host mcsda_include_check)
 
 # Ring 3: tools. Rendering (OSMesa, OpenCV videoio and imgcodecs: some 250 shared libraries, 0.4 s
 # to load) is a library of its own, with the two commands that use it, so that the test binary
@@ -100,11 +102,13 @@ file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
 set(MCSDA_RENDERING_COMMANDS ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/MatchCommand.cpp ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/RenderCommand.cpp)
 list(REMOVE_ITEM MCSDA_TOOLS_SOURCES ${MCSDA_RENDERING_COMMANDS})
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
+add_dependencies(mcsda_tools mcsda_include_check)
 target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 file(GLOB_RECURSE MCSDA_RENDERING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp)
 add_library(mcsda_rendering OBJECT ${MCSDA_RENDERING_SOURCES} ${MCSDA_RENDERING_COMMANDS})
+add_dependencies(mcsda_rendering mcsda_include_check)
 target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
 target_compile_definitions(mcsda_rendering PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 

@@ -32,19 +32,27 @@ target_include_directories(mcsda_compat_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(mcsda_compat_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 gtest_discover_tests(mcsda_compat_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX Compat.)
 
-# The plugin include rule: the shipped plugin passes, a file with forbidden includes fails.
-add_test(NAME PluginIncludes.ManifestPasses
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DMANIFEST=${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt
-          -P ${CMAKE_SOURCE_DIR}/Make/checkPluginIncludes.cmake)
+# The rings' include rules (Make/checkIncludes.cmake): the source tree passes; a plugin file and
+# files of every other ring with forbidden includes fail, naming file and line.
+set(MCSDA_INCLUDE_CHECK -P ${CMAKE_SOURCE_DIR}/Make/checkIncludes.cmake)
+add_test(NAME RingIncludes.SourceTreePasses
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DMANIFEST=${CMAKE_SOURCE_DIR}/Make/pluginFiles.txt ${MCSDA_INCLUDE_CHECK})
 add_test(NAME PluginIncludes.ForbiddenIncludeFails
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Data/PluginIncludeViolation
-          -DFILES=Src/Modules/BehaviorControl/BadModule.h -P ${CMAKE_SOURCE_DIR}/Make/checkPluginIncludes.cmake)
+          -DPLUGIN_FILES=Src/Modules/BehaviorControl/BadModule.h ${MCSDA_INCLUDE_CHECK})
 set_tests_properties(PluginIncludes.ForbiddenIncludeFails PROPERTIES
   PASS_REGULAR_EXPRESSION "BadModule.h:10: plugin file includes '<opencv2/core.hpp>'.*BadModule.h:11: plugin file includes '\"Simulation/Foo.h\"'")
 add_test(NAME PluginIncludes.ForbiddenIncludeExitsNonZero
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Data/PluginIncludeViolation
-          -DFILES=Src/Modules/BehaviorControl/BadModule.h -P ${CMAKE_SOURCE_DIR}/Make/checkPluginIncludes.cmake)
+          -DPLUGIN_FILES=Src/Modules/BehaviorControl/BadModule.h ${MCSDA_INCLUDE_CHECK})
 set_tests_properties(PluginIncludes.ForbiddenIncludeExitsNonZero PROPERTIES WILL_FAIL TRUE)
+add_test(NAME RingIncludes.ForbiddenIncludesFail
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Data/RingIncludeViolation ${MCSDA_INCLUDE_CHECK})
+set_tests_properties(RingIncludes.ForbiddenIncludesFail PROPERTIES
+  PASS_REGULAR_EXPRESSION "Src/Learning/BadLearning.h:4: Learning file includes '\"Rendering/Thing.h\"'.*Src/Rendering/BadRendering.h:3: Rendering file includes '\"Learning/Thing.h\"'.*Src/Rendering/BadRendering.h:4: Rendering file includes '\"Apps/Thing.h\"'.*Src/Representations/BadRepresentation.h:3: host file includes '<Rendering/Thing.h>'.*Src/Simulation/World/BadSimulation.cpp:3: Simulation file includes '\"../../Learning/Thing.h\"'.*Src/Tools/BadTool.h:3: host file includes '\"Simulation/World/Thing.h\"'.*6 violation")
+add_test(NAME RingIncludes.ForbiddenIncludesExitNonZero
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Data/RingIncludeViolation ${MCSDA_INCLUDE_CHECK})
+set_tests_properties(RingIncludes.ForbiddenIncludesExitNonZero PROPERTIES WILL_FAIL TRUE)
 
 # The plugin compiles as C++17 with nothing but the host API, Eigen and the standard library on
 # the include path: every plugin header is compiled on its own.

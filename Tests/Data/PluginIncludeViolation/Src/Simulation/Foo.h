@@ -1,2 +1,2 @@
-// Test data for Make/checkPluginIncludes.cmake: a tools-ring header that BadModule.h includes.
+// Test data for Make/checkIncludes.cmake: a tools-ring header that BadModule.h includes.
 #pragma once

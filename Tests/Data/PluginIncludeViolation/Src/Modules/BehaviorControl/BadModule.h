@@ -1,6 +1,6 @@
 /**
  * @file BadModule.h
- * Test data for the plugin include check (Make/checkPluginIncludes.cmake): a would-be
+ * Test data for the plugin include check (Make/checkIncludes.cmake): a would-be
  * plugin header that breaks the dependency rule twice. It is never compiled; checking
  * it with SOURCE_DIR=Tests/Data/PluginIncludeViolation must fail.
  */

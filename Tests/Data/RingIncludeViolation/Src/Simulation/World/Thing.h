@@ -1,0 +1,2 @@
+// Test data for Make/checkIncludes.cmake: a Simulation header.
+#pragma once
