@@ -10,11 +10,6 @@
 namespace
 {
   const std::string magic = "MCSDADAT";
-
-  [[noreturn]] void fail(const std::string& name, std::size_t offset, const std::string& message)
-  {
-    throw DatasetError(name + ": byte " + std::to_string(offset) + ": " + message);
-  }
 }
 
 std::string DefenderDataset::encode(const std::vector<DefenderSample>& samples)
@@ -40,18 +35,18 @@ std::string DefenderDataset::encode(const std::vector<DefenderSample>& samples)
 std::vector<DefenderSample> DefenderDataset::decode(const std::string& bytes, const std::string& name)
 {
   if(bytes.size() < headerSize + 4 || bytes.compare(0, magic.size(), magic) != 0)
-    fail(name, 0, "not an MCSDA dataset (no MCSDADAT header)");
+    throw DatasetError(name, 0, "not an MCSDA dataset (no MCSDADAT header)");
   BinaryReader in(bytes.data(), bytes.size() - 4, "the dataset");
   in.bytes(magic.size());
   const std::uint32_t fileVersion = in.u32();
   if(fileVersion != version)
-    fail(name, magic.size(), "dataset format version " + std::to_string(fileVersion) + " is not supported (this is version " + std::to_string(version) + ")");
+    throw DatasetError(name, magic.size(), "dataset format version " + std::to_string(fileVersion) + " is not supported (this is version " + std::to_string(version) + ")");
   const std::uint64_t count = in.u64();
   const std::uint64_t expected = headerSize + count * sampleSize + 4;
   if(count > (bytes.size() - headerSize) / sampleSize || bytes.size() != expected)
-    fail(name, bytes.size() < expected ? bytes.size() : expected, "the header announces " + std::to_string(count) + " samples (" + std::to_string(expected) + " bytes), the file has " + std::to_string(bytes.size()) + " bytes (truncated or appended to)");
+    throw DatasetError(name, bytes.size() < expected ? bytes.size() : expected, "the header announces " + std::to_string(count) + " samples (" + std::to_string(expected) + " bytes), the file has " + std::to_string(bytes.size()) + " bytes (truncated or appended to)");
   if(!endsWithCrc32(bytes.data(), bytes.size()))
-    fail(name, bytes.size() - 4, "checksum mismatch (corrupted)");
+    throw DatasetError(name, bytes.size() - 4, "checksum mismatch (corrupted)");
   std::vector<DefenderSample> samples(static_cast<std::size_t>(count));
   for(std::size_t i = 0; i < samples.size(); ++i)
   {
@@ -61,7 +56,7 @@ std::vector<DefenderSample> DefenderDataset::decode(const std::string& bytes, co
       const std::size_t at = in.position();
       values[f] = in.f32();
       if(!std::isfinite(values[f]))
-        fail(name, at, "sample " + std::to_string(i) + ": feature " + std::to_string(f) + " is not a finite number");
+        throw DatasetError(name, at, "sample " + std::to_string(i) + ": feature " + std::to_string(f) + " is not a finite number");
     }
     DefenderSample& sample = samples[i];
     sample.features.robot = Vector2f(values[0], values[1]);
@@ -72,9 +67,9 @@ std::vector<DefenderSample> DefenderDataset::decode(const std::string& bytes, co
     const std::uint8_t source = in.u8();
     in.u16();
     if(action >= DefenderAction::numOfActions)
-      fail(name, actionAt, "sample " + std::to_string(i) + ": action " + std::to_string(action) + " does not exist");
+      throw DatasetError(name, actionAt, "sample " + std::to_string(i) + ": action " + std::to_string(action) + " does not exist");
     if(source > DefenderSample::mcsda)
-      fail(name, actionAt + 1, "sample " + std::to_string(i) + ": source " + std::to_string(source) + " does not exist");
+      throw DatasetError(name, actionAt + 1, "sample " + std::to_string(i) + ": source " + std::to_string(source) + " does not exist");
     sample.action = static_cast<DefenderAction::Action>(action);
     sample.source = static_cast<DefenderSample::Source>(source);
     sample.iteration = in.u32();
@@ -91,6 +86,6 @@ std::vector<DefenderSample> DefenderDataset::read(const std::string& path)
 {
   std::string bytes;
   if(!File::readText(path, bytes))
-    throw DatasetError(path + ": byte 0: cannot read the file");
+    throw DatasetError(path, 0, "cannot read the file");
   return decode(bytes, path);
 }

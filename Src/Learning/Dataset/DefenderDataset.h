@@ -12,8 +12,8 @@
 
 #include "Representations/BehaviorControl/DefenderAction.h"
 #include "Representations/BehaviorControl/DefenderFeatures.h"
+#include "Tools/Streams/BinaryRecord.h"
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,10 +30,10 @@ struct DefenderSample
   std::uint32_t iteration = 0; /**< The MCSDA iteration that labelled it (0: demonstrations). */
 };
 
-/** A malformed dataset file; what() is "FILE: byte OFFSET: message". */
-struct DatasetError : std::runtime_error
+/** A malformed dataset or checkpoint file; what() is "FILE: byte OFFSET: message". */
+struct DatasetError : BinaryFileError
 {
-  using std::runtime_error::runtime_error;
+  using BinaryFileError::BinaryFileError;
 };
 
 namespace DefenderDataset

@@ -12,11 +12,6 @@ namespace
 {
   const std::string magic = "MCSDACKP";
 
-  [[noreturn]] void fail(const std::string& name, std::size_t offset, const std::string& message)
-  {
-    throw DatasetError(name + ": byte " + std::to_string(offset) + ": " + message);
-  }
-
   /** The fields after the version, which the CRC has been checked to cover. */
   void decodeFields(BinaryReader& in, const std::string& name, TrainerCheckpoint& checkpoint)
   {
@@ -25,7 +20,7 @@ namespace
     checkpoint.iteration = static_cast<int>(in.reading("the iteration").u32());
     const std::uint32_t values = in.reading("the value count").u32();
     if(values != static_cast<std::uint32_t>(checkpoint.iteration))
-      fail(name, in.position() - 4, std::to_string(values) + " mean values for " + std::to_string(checkpoint.iteration) + " iterations");
+      throw DatasetError(name, in.position() - 4, std::to_string(values) + " mean values for " + std::to_string(checkpoint.iteration) + " iterations");
     in.part = "the mean values";
     for(std::uint32_t i = 0; i < values; ++i)
       checkpoint.meanValues.push_back(in.f32());
@@ -38,11 +33,11 @@ namespace
     }
     catch(const ConfigError& error)
     {
-      fail(name, policyAt, std::string("malformed policy: ") + error.what());
+      throw DatasetError(name, policyAt, std::string("malformed policy: ") + error.what());
     }
     const std::string problem = checkpoint.policy.check();
     if(!problem.empty())
-      fail(name, policyAt, "invalid policy: " + problem);
+      throw DatasetError(name, policyAt, "invalid policy: " + problem);
     const std::size_t datasetAt = in.position();
     const std::uint64_t datasetSize = in.reading("the dataset").u64();
     checkpoint.dataset = DefenderDataset::decode(in.bytes(static_cast<std::size_t>(datasetSize)), name + " (dataset at byte " + std::to_string(datasetAt + 8) + ")");
@@ -77,14 +72,14 @@ std::string TrainerCheckpointFile::encode(const TrainerCheckpoint& checkpoint)
 TrainerCheckpoint TrainerCheckpointFile::decode(const std::string& bytes, const std::string& name)
 {
   if(bytes.size() < magic.size() + 4 + 4 || bytes.compare(0, magic.size(), magic) != 0)
-    fail(name, 0, "not an MCSDA training checkpoint (no MCSDACKP header)");
+    throw DatasetError(name, 0, "not an MCSDA training checkpoint (no MCSDACKP header)");
   BinaryReader in(bytes.data(), bytes.size() - 4, "the checkpoint (" + std::to_string(bytes.size()) + " bytes)");
   in.bytes(magic.size());
   const std::uint32_t fileVersion = in.u32();
   if(fileVersion != version)
-    fail(name, magic.size(), "checkpoint format version " + std::to_string(fileVersion) + " is not supported (this is version " + std::to_string(version) + ")");
+    throw DatasetError(name, magic.size(), "checkpoint format version " + std::to_string(fileVersion) + " is not supported (this is version " + std::to_string(version) + ")");
   if(!endsWithCrc32(bytes.data(), bytes.size()))
-    fail(name, bytes.size() - 4, "checksum mismatch (corrupted or truncated)");
+    throw DatasetError(name, bytes.size() - 4, "checksum mismatch (corrupted or truncated)");
   TrainerCheckpoint checkpoint;
   try
   {
@@ -92,7 +87,7 @@ TrainerCheckpoint TrainerCheckpointFile::decode(const std::string& bytes, const 
   }
   catch(const BinaryReadError& error)
   {
-    fail(name, error.offset, error.what());
+    throw DatasetError(name, error.offset, error.what());
   }
   return checkpoint;
 }
@@ -106,6 +101,6 @@ TrainerCheckpoint TrainerCheckpointFile::read(const std::string& path)
 {
   std::string bytes;
   if(!File::readText(path, bytes))
-    throw DatasetError(path + ": byte 0: cannot read the file");
+    throw DatasetError(path, 0, "cannot read the file");
   return decode(bytes, path);
 }

@@ -6,22 +6,11 @@
 
 #pragma once
 
-#include <cstdint>
-#include <stdexcept>
-#include <string>
+#include "Tools/Streams/BinaryRecord.h"
 
 /** A match log that cannot be read; what() is "file: byte offset: message". */
-class MatchLogError : public std::runtime_error
+class MatchLogError : public BinaryFileError
 {
 public:
-  MatchLogError(const std::string& file, std::uint64_t offset, const std::string& message);
-
-  const std::string& file() const { return fileName; }
-  std::uint64_t offset() const { return byteOffset; }
-  const std::string& message() const { return text; }
-
-private:
-  std::string fileName;
-  std::uint64_t byteOffset;
-  std::string text;
+  using BinaryFileError::BinaryFileError;
 };

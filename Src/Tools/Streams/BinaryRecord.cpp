@@ -6,6 +6,8 @@
 #include "Crc32.h"
 #include <cstring>
 
+BinaryFileError::BinaryFileError(const std::string& file, std::uint64_t offset, const std::string& message) : std::runtime_error(file + ": byte " + std::to_string(offset) + ": " + message), fileName(file), byteOffset(offset), text(message) {}
+
 void BinaryWriter::f32(float value)
 {
   std::uint32_t bits;

@@ -4,7 +4,8 @@
  * The little-endian records of mcsda's binary files (match log, dataset, training checkpoint):
  * BinaryWriter appends values to a byte string and can seal it with a CRC-32 (Crc32.h);
  * BinaryReader reads them back front to back, and a read past the end, or a value its caller
- * refuses, throws a BinaryReadError with the byte offset.
+ * refuses, throws a BinaryReadError with the byte offset; a file's reader reports it as a
+ * BinaryFileError, "FILE: byte OFFSET: message".
  */
 
 #pragma once
@@ -21,6 +22,22 @@ public:
   BinaryReadError(std::size_t offset, const std::string& message) : std::runtime_error(message), offset(offset) {}
 
   std::size_t offset;
+};
+
+/** A binary file that cannot be read; what() is "FILE: byte OFFSET: message". */
+class BinaryFileError : public std::runtime_error
+{
+public:
+  BinaryFileError(const std::string& file, std::uint64_t offset, const std::string& message);
+
+  const std::string& file() const { return fileName; }
+  std::uint64_t offset() const { return byteOffset; }
+  const std::string& message() const { return text; }
+
+private:
+  std::string fileName;
+  std::uint64_t byteOffset;
+  std::string text;
 };
 
 /** Appends little-endian values to a byte string. */
