@@ -10,9 +10,9 @@
  * BM_MCSDAIteration/0: simplified forward model; /1: full simulator.
  */
 
+#include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/MCSDATrainer.h"
 #include "Simulation/Scene/SceneLoader.h"
-#include "Tools/Streams/InStreams.h"
 #include <benchmark/benchmark.h>
 
 namespace
@@ -22,9 +22,8 @@ namespace
     const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
     const SimModel model = SimModel::build(SceneLoader::load(config + "/Scenes/Game5vs5.ros2"), config);
     MCSDAParameters parameters;
-    InMapFile stream(config + "/Learning/mcsda.cfg");
-    stream >> parameters;
-    parameters.backend = static_cast<MCSDAParameters::Backend>(state.range(0));
+    readMCSDAParameters(config, config + "/Learning/mcsda.cfg", parameters);
+    parameters.backend = state.range(0) ? "fullSimulator" : "simplified";
     std::vector<DefenderSample> demonstrations(1000);
     SimRandom random(1);
     for(DefenderSample& sample : demonstrations)

@@ -140,7 +140,7 @@ namespace
       if(search)
       {
         const std::string file = setup.configDirectory + "/Learning/mcsda.cfg";
-        if(!readMCSDAParameters(file, searchParameters))
+        if(!readMCSDAParameters(setup.configDirectory, file, searchParameters))
         {
           std::cerr << file << ": cannot read the search parameters\n";
           return CommandLine::badInput;

@@ -233,7 +233,7 @@ namespace
       {
         const std::string file = setup.configDirectory + "/Learning/mcsda.cfg";
         MCSDAParameters parameters;
-        if(!readMCSDAParameters(file, parameters))
+        if(!readMCSDAParameters(setup.configDirectory, file, parameters))
         {
           std::cerr << file << ": cannot read the search parameters\n";
           return CommandLine::badInput;

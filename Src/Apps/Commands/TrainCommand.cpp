@@ -9,6 +9,7 @@
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/MCSDATrainer.h"
+#include "Learning/Training/Rollouts/RolloutBackend.h"
 #include "Platform/File.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Tools/Streams/InStreams.h"
@@ -25,10 +26,18 @@
 
 namespace
 {
+  std::string joinedBackendNames()
+  {
+    std::string names;
+    for(const std::string& name : RolloutBackends::names())
+      names += (names.empty() ? "" : ", ") + name;
+    return names;
+  }
+
   const char* const usage =
     "Usage: mcsda train [--demonstrations FILE] [--work DIR] [--policies DIR] [--save LIST]\n"
     "                   [--iterations N] [--simulations K] [--horizon H] [--steps T]\n"
-    "                   [--backend simplified|full] [--seed S] [--threads T]\n"
+    "                   [--backend simplified|fullSimulator] [--seed S] [--threads T]\n"
     "                   [--log DIR] [--log-every N] [--parameters FILE] [--config DIR]\n"
     "                   [--fresh] [--quiet]\n\n"
     "Monte Carlo Search with Data Aggregation (Algorithm 1 of the paper): learns the imitation policy\n"
@@ -46,7 +55,7 @@ namespace
     "  --save LIST       iterations to save, comma-separated (default 0,100,200,300,400,500)\n"
     "  --iterations N    N (default 500)         --simulations K  K (default 8)\n"
     "  --horizon H       H (default 3)           --steps T        T (default 10)\n"
-    "  --backend B       rollouts in the simplified model (default) or the full simulator\n"
+    "  --backend B       rollout back-end: simplified (default) or fullSimulator\n"
     "  --seed S          default 1; the same seed and inputs give the same policy\n"
     "  --threads T       rollouts run on T threads (default 2); the result does not depend on it\n"
     "  --parameters FILE default CONFIG/Learning/mcsda.cfg\n"
@@ -123,7 +132,7 @@ namespace
         logEvery = n;
       else if(option == "--log" && !value.empty())
         logs = value;
-      else if(option == "--backend" && (value == "simplified" || value == "full"))
+      else if(option == "--backend" && !value.empty())
         backend = value;
       else if(option == "--save" && parseList(value, save))
         continue;
@@ -152,7 +161,7 @@ namespace
 
     return CommandLine::runLoading("mcsda train", [&]() -> int {
       MCSDAParameters parameters;
-      if(!readMCSDAParameters(parametersFile, parameters))
+      if(!readMCSDAParameters(configDirectory, parametersFile, parameters))
       {
         std::cerr << parametersFile << ": cannot read the training parameters\n";
         return CommandLine::badInput;
@@ -166,10 +175,15 @@ namespace
       if(steps > 0)
         parameters.rollInSteps = static_cast<int>(steps);
       if(!backend.empty())
-        parameters.backend = backend == "full" ? MCSDAParameters::fullSimulator : MCSDAParameters::simplified;
-      if(parameters.iterations < 0 || parameters.simulations < 1 || parameters.horizon < 1 || parameters.rollInSteps < 1 || parameters.decisionPeriod < 1)
+        parameters.backend = backend;
+      if(!RolloutBackends::exists(parameters.backend))
       {
-        std::cerr << parametersFile << ": iterations must be >= 0; simulations, horizon, rollInSteps and decisionPeriod >= 1\n";
+        std::cerr << "mcsda train: unknown rollout back-end '" << parameters.backend << "' (there are: " << joinedBackendNames() << ")\n";
+        return CommandLine::badInput;
+      }
+      if(parameters.iterations < 0 || parameters.simulations < 1 || parameters.horizon < 1 || parameters.rollInSteps < 1)
+      {
+        std::cerr << parametersFile << ": iterations must be >= 0; simulations, horizon and rollInSteps >= 1\n";
         return CommandLine::badInput;
       }
       const std::string missing = CommandLine::missingScenario(configDirectory, {parameters.learnerScenario, parameters.opponentScenario});

@@ -3,6 +3,7 @@
  */
 
 #include "DemonstrationCollector.h"
+#include "Modules/BehaviorControl/DefenderActionProvider/DefenderActionProvider.h"
 #include "Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Global.h"
@@ -55,7 +56,10 @@ DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : 
   loadModuleParameters(parameters, "OpponentDefenderObserver", nullptr);
   standSpeed = parameters.standSpeed;
   actionMapping = parameters.actionMapping;
-  decisionPeriod = std::max(1, parameters.decisionPeriod);
+  // Demonstrations are cut into the defender's decision periods (DefenderAction::decisionPeriod).
+  DefenderActionProviderModule::Parameters provider;
+  loadModuleParameters(provider, "DefenderActionProvider", nullptr);
+  decisionPeriod = std::max(1, provider.decisionPeriod);
   obstacleRange = model.perception.oracle ? std::numeric_limits<float>::max() : model.perception.obstacleMaxDistance;
 }
 

@@ -65,7 +65,7 @@ private:
   std::vector<const DefenderDemonstrations*> observers; /**< The learner robots' demonstrations (in their blackboards). */
   std::vector<unsigned> counts; /**< Per observer: demonstrations seen so far. */
   std::map<unsigned, bool> periodsTaken; /**< Period start -> already collected. */
-  int decisionPeriod = 500;
+  int decisionPeriod = 0; /**< DefenderActionProvider's, read in the constructor. */
   float obstacleRange = 3500.f; /**< The range of the learner robots' ObstacleModel (mm); unlimited with the oracle. */
   int currentPeriod = -1; /**< The collector's period (time / decisionPeriod) counted last. */
   bool currentInRange = false;

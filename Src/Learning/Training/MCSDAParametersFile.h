@@ -1,8 +1,13 @@
 /**
  * @file Learning/Training/MCSDAParametersFile.h
  *
- * Reads the MCSDA parameters (Config/Learning/mcsda.cfg) with the framework's strict .cfg reading:
- * unknown or missing attributes are ConfigErrors naming file and line.
+ * Reads the MCSDA parameters with the framework's strict .cfg reading (unknown or missing
+ * attributes are ConfigErrors naming file and line): the trainer's own from mcsda.cfg, and what
+ * the defender decides from where the robots read it, on the learner scenario's configuration
+ * search path: decisionPeriod from defenderActionProvider.cfg (DefenderActionProvider's
+ * parameters), motion from
+ * BehaviorControl/mcsdaDefenderCard.cfg. The back-ends' files are looked for in Rollouts/ next
+ * to mcsda.cfg.
  */
 
 #pragma once
@@ -10,5 +15,8 @@
 #include "MCSDAParameters.h"
 #include <string>
 
-/** False if the file cannot be read; throws ConfigError for bad content. */
-bool readMCSDAParameters(const std::string& file, MCSDAParameters& parameters);
+/** False if `file` cannot be read; throws ConfigError for bad content or a missing defender file. */
+bool readMCSDAParameters(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters);
+
+/** Reads again what the defender decides, for the scenario now in parameters.learnerScenario (after it was changed). */
+void readDefenderParameters(const std::string& configDirectory, MCSDAParameters& parameters);

@@ -14,14 +14,17 @@
 MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads) : model(model), parameters(parameters), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
 {
   state.seed = seed;
-  state.fingerprint = fingerprint(parameters, seed);
+  state.fingerprint = fingerprint(parameters, evaluator.backendParameters(), seed);
 }
 
-std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, std::uint64_t seed)
+std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, const std::string& backendParameters, std::uint64_t seed)
 {
-  OutMapString text;
+  // Everything the training depends on: mcsda.cfg's values, the defender's (decision period and
+  // motion, not streamed with the rest) and the back-end's parameter file.
+  OutMapString text, motion;
   text << parameters;
-  const std::string bytes = text.text();
+  motion << parameters.motion;
+  const std::string bytes = text.text() + motion.text() + std::to_string(parameters.decisionPeriod) + "\n" + backendParameters;
   return RolloutEvaluator::streamSeed(seed, MatchLogCrc::compute(bytes.data(), bytes.size()), bytes.size());
 }
 

@@ -69,7 +69,7 @@ public:
   static std::vector<DefenderSample> imitationSet(const std::vector<DefenderSample>& demonstrations, int count, std::uint64_t seed);
 
   /** The fingerprint of parameters and seed that checkpoints carry. */
-  static std::uint64_t fingerprint(const MCSDAParameters& parameters, std::uint64_t seed);
+  static std::uint64_t fingerprint(const MCSDAParameters& parameters, const std::string& backendParameters, std::uint64_t seed);
 
   /** The classifier settings of the parameters. Throws std::invalid_argument for a classifier that is not exportable. */
   static PolicyLearnerSettings learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed);

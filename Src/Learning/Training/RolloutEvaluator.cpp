@@ -3,13 +3,25 @@
  */
 
 #include "RolloutEvaluator.h"
-#include "ActionFeasibility.h"
-#include "FullSimulatorRollout.h"
 #include "Simulation/Match/MatchSeries.h"
-#include "SimplifiedForwardModel.h"
 #include <cmath>
 
-RolloutEvaluator::RolloutEvaluator(const SimModel& model, const MCSDAParameters& parameters, int threads) : model(model), parameters(parameters), threads(threads) {}
+RolloutEvaluator::RolloutEvaluator(const SimModel& model, const MCSDAParameters& parameters, int threads) : model(model), parameters(parameters), threads(threads)
+{
+  backend = RolloutBackends::create(parameters.backend, settings(model, parameters), parameters.rolloutsDirectory, &backendText);
+}
+
+RolloutSettings RolloutEvaluator::settings(const SimModel& model, const MCSDAParameters& parameters)
+{
+  RolloutSettings settings;
+  settings.model = &model;
+  settings.horizon = parameters.horizon;
+  settings.decisionPeriod = parameters.decisionPeriod;
+  settings.ballPositionNoise = parameters.ballPositionNoise;
+  settings.ballVelocityNoise = parameters.ballVelocityNoise;
+  settings.motion = parameters.motion;
+  return settings;
+}
 
 std::uint64_t RolloutEvaluator::streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d)
 {
@@ -31,7 +43,7 @@ std::vector<DefenderAction::Action> RolloutEvaluator::actionsToEvaluate(const Ro
   const Vector2f position = SimModel::teamToWorld(state.team).inverse() * state.world.robots[state.learner].pose.translation;
   std::vector<DefenderAction::Action> actions;
   FOREACH_ENUM(DefenderAction::Action, action)
-  if(isFeasible(action, position, model.field, parameters.feasibilityLookahead, parameters.fieldMargin))
+  if(DefenderMotion::isFeasible(action, position, model.field, parameters.motion))
     actions.push_back(action);
   if(parameters.actionSubsample > 0 && parameters.actionSubsample < static_cast<int>(actions.size()))
   {
@@ -59,8 +71,6 @@ std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutSt
       for(int k = 0; k < parameters.simulations; ++k)
         tasks.push_back({static_cast<int>(s), action, k});
 
-  const SimplifiedForwardModel simplified(model, parameters);
-  const FullSimulatorRollout full(model, parameters);
   std::vector<float> returns(tasks.size(), 0.f);
   std::vector<RolloutTrace> traces(trace ? tasks.size() : 0);
   MatchSeries::runInParallel(tasks.size(), threads, [&](std::size_t i) {
@@ -69,8 +79,7 @@ std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutSt
     SimRandom random(streamSeed(seed, 2, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(task.state), static_cast<std::uint64_t>(task.simulation)));
     const RolloutStart& start = states[task.state];
     RolloutTrace* course = trace ? &traces[i] : nullptr;
-    returns[i] = parameters.backend == MCSDAParameters::fullSimulator ? full.rollout(start, task.action, policy, random, nullptr, course)
-                                                                      : simplified.rollout(start, task.action, policy, random, nullptr, course);
+    returns[i] = backend->rollout(start, task.action, policy, random, course);
   });
 
   std::vector<ActionValues> result(states.size());

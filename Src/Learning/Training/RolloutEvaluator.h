@@ -3,7 +3,7 @@
  *
  * Algorithm 1's inner loop for the states of one roll-in: for each state the feasible actions
  * (all of them, or actionSubsample drawn at random), each evaluated by K Monte Carlo rollouts of
- * horizon H on the chosen back-end; V(s, a) is the mean summed reward, the label the argmax
+ * horizon H on the back-end that parameters.backend names (Rollouts/RolloutBackend.h); V(s, a) is the mean summed reward, the label the argmax
  * (ties to the earlier action). All rollouts of all states run in parallel; every rollout has
  * its own random generator derived from (seed, iteration, state, simulation), so the result does
  * not depend on the number of threads. Simulation k of each action uses the same generator
@@ -17,10 +17,13 @@
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "RolloutStart.h"
 #include "RolloutTrace.h"
+#include "Rollouts/RolloutBackend.h"
 #include "Simulation/World/SimModel.h"
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <string>
 #include <vector>
 
 struct ActionValues
@@ -36,7 +39,14 @@ struct ActionValues
 class RolloutEvaluator
 {
 public:
+  /** Makes the back-end (throws for an unknown one or bad parameters of it). */
   RolloutEvaluator(const SimModel& model, const MCSDAParameters& parameters, int threads);
+
+  /** What the training parameters give every back-end. */
+  static RolloutSettings settings(const SimModel& model, const MCSDAParameters& parameters);
+
+  /** The text of the back-end's parameter file (what a checkpoint's fingerprint covers). */
+  const std::string& backendParameters() const { return backendText; }
 
   /** Labels the states of iteration `iteration` with rollouts of `policy`; with trace, keeps every rollout's course (the values stay the same). */
   std::vector<ActionValues> evaluate(const std::vector<RolloutStart>& states, const DefenderPolicy& policy, std::uint64_t seed, int iteration, bool trace = false) const;
@@ -51,4 +61,6 @@ private:
   const SimModel& model;
   const MCSDAParameters& parameters;
   int threads;
+  std::unique_ptr<RolloutBackend> backend;
+  std::string backendText;
 };

@@ -44,4 +44,5 @@ STREAMABLE(DefenderAction,
   (Action)(stand) chosenAction, /**< The action of the current decision period (not "action": a macro in option-style cards). */
   (unsigned)(0) timeWhenDecided, /**< When the action was chosen (ms); 0: not yet. */
   (DefenderFeatures) features, /**< The state it was chosen for. */
+  (int)(0) decisionPeriod, /**< How long an action lasts (ms), the provider's parameter; 0: not provided yet. */
 });

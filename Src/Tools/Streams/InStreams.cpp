@@ -39,6 +39,17 @@ void InMap::reportError(const std::string& message)
   error(value ? value->line : 1, message);
 }
 
+bool InMap::select(const char* name)
+{
+  const SimpleMap::Value& root = map->root();
+  const SimpleMap::Value* value = root.kind == SimpleMap::Value::record ? root.find(name) : nullptr;
+  if(!value)
+    return false;
+  values.resize(1);
+  values.push_back({value, name});
+  return true;
+}
+
 std::string InMap::path() const
 {
   std::string result;

@@ -23,6 +23,14 @@ public:
   /** The errors found so far (each "file:line: message"). */
   const std::vector<std::string>& getErrors() const { return errors; }
 
+  /**
+   * Makes the next read take only the top-level attribute `name` of the file (strictly, as a
+   * whole file would be read); the file's other attributes are not looked at. False (nothing
+   * selected) if the file has no such attribute. Not in B-Human: the tools read one card's
+   * parameter group with it.
+   */
+  bool select(const char* name);
+
   void beginRecord() override;
   void endRecord() override;
   bool beginField(const char* name) override;

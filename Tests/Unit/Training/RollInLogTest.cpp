@@ -23,7 +23,7 @@ namespace
 {
   namespace fs = std::filesystem;
 
-  MCSDAParameters small(MCSDAParameters::Backend backend = MCSDAParameters::simplified)
+  MCSDAParameters small(const std::string& backend = "simplified")
   {
     MCSDAParameters parameters = TrainingTestSupport::parameters();
     parameters.simulations = 3;
@@ -172,7 +172,7 @@ TEST(RollInLogTest, HoldsTheSearchOfEveryLabelledStateAndLeavesTheTrainingAsItIs
 TEST(RollInLogTest, FullSimulatorRolloutsAreRecordedToo)
 {
   const LogFolder folder;
-  MCSDAParameters parameters = small(MCSDAParameters::fullSimulator);
+  MCSDAParameters parameters = small("fullSimulator");
   parameters.simulations = 2;
   parameters.rollInSteps = 2;
   MCSDATrainer trainer(model(), configDirectory(), parameters, 9, 2);

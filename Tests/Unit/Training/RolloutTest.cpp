@@ -7,11 +7,12 @@
  * values on any number of threads.
  */
 
-#include "Learning/Training/FullSimulatorRollout.h"
+#include "Learning/Training/Rollouts/FullSimulator/FullSimulatorRollout.h"
 #include "Learning/Training/RolloutEvaluator.h"
 #include "TrainingTestSupport.h"
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <gtest/gtest.h>
 
@@ -21,7 +22,7 @@ TEST(FullSimulatorRolloutTest, TheLearnerWalksItsActionsFieldAxisInItsOwnFrame)
 {
   MCSDAParameters parameters = TrainingTestSupport::parameters();
   parameters.horizon = 2;
-  const FullSimulatorRollout full(model(), parameters);
+  const FullSimulatorRollout full(rolloutSettings(parameters), backendParameters<FullSimulatorParameters>("fullSimulator"));
   for(const int team : {0, 1})
   {
     // The learner at its own x -2000, the ball far to its left (own frame) so that it keeps walking.
@@ -40,8 +41,7 @@ TEST(FullSimulatorRolloutTest, TheLearnerWalksItsActionsFieldAxisInItsOwnFrame)
 
 TEST(FullSimulatorRolloutTest, RolloutsAreReproducibleFromTheirGenerator)
 {
-  const MCSDAParameters parameters = TrainingTestSupport::parameters();
-  const FullSimulatorRollout full(model(), parameters);
+  const FullSimulatorRollout full(rolloutSettings(), backendParameters<FullSimulatorParameters>("fullSimulator"));
   const RolloutStart begin = start(Vector2f(-2500.f, 500.f), Vector2f(-1000.f, -500.f), Vector2f(300.f, 200.f));
   const DefenderPolicy up = constant(DefenderAction::moveUp);
   SimRandom a(42), b(42);
@@ -53,19 +53,57 @@ TEST(FullSimulatorRolloutTest, RolloutsAreReproducibleFromTheirGenerator)
   EXPECT_GT(towards, away) << "walking towards the ball is worth more";
 }
 
+TEST(RolloutBackendsTest, BothBackEndsAreRegisteredByTheirConfigurationNames)
+{
+  EXPECT_EQ(RolloutBackends::names(), (std::vector<std::string>{"fullSimulator", "simplified"}));
+  EXPECT_FALSE(RolloutBackends::summary("simplified").empty());
+  MCSDAParameters parameters = TrainingTestSupport::parameters();
+  parameters.backend = "bogus";
+  try
+  {
+    RolloutEvaluator(model(), parameters, 1);
+    FAIL() << "an unknown back-end is refused";
+  }
+  catch(const std::invalid_argument& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("unknown rollout back-end 'bogus' (there are: fullSimulator, simplified)"), std::string::npos) << error.what();
+  }
+}
+
+TEST(RolloutBackendsTest, ABackEndsParameterFileIsReadStrictly)
+{
+  const std::string folder = ::testing::TempDir() + "rolloutBackends";
+  std::filesystem::create_directories(folder);
+  File::writeAtomically(folder + "/simplified.cfg", "stepDuration = 50;\n");
+  MCSDAParameters parameters = TrainingTestSupport::parameters();
+  parameters.rolloutsDirectory = folder;
+  try
+  {
+    RolloutEvaluator(model(), parameters, 1);
+    FAIL() << "a file with missing attributes is refused";
+  }
+  catch(const ConfigError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find(folder + "/simplified.cfg:"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("missing attribute 'learnerSpeed'"), std::string::npos) << error.what();
+  }
+  parameters.rolloutsDirectory = folder + "/none";
+  EXPECT_THROW(RolloutEvaluator(model(), parameters, 1), ConfigError) << "a missing file too";
+}
+
 TEST(RolloutEvaluatorTest, LabelsTheActionTowardsTheBallOnBothBackends)
 {
   MCSDAParameters parameters = TrainingTestSupport::parameters();
   const std::vector<RolloutStart> states = {start(Vector2f(-3000.f, 0.f), Vector2f(-500.f, 0.f)), start(Vector2f(-2000.f, -1500.f), Vector2f(-2000.f, 1500.f)),
     start(Vector2f(2500.f, 0.f), Vector2f(-500.f, 0.f), Vector2f::Zero(), 1)};
-  for(const MCSDAParameters::Backend backend : {MCSDAParameters::simplified, MCSDAParameters::fullSimulator})
+  for(const char* backend : {"simplified", "fullSimulator"})
   {
     parameters.backend = backend;
     const RolloutEvaluator evaluator(model(), parameters, 2);
     const std::vector<ActionValues> values = evaluator.evaluate(states, constant(DefenderAction::stand), 1, 1);
     ASSERT_EQ(values.size(), states.size());
-    EXPECT_EQ(values[0].best, DefenderAction::moveUp) << TypeRegistry::getEnumName(backend);
-    EXPECT_EQ(values[1].best, DefenderAction::moveLeft) << TypeRegistry::getEnumName(backend);
+    EXPECT_EQ(values[0].best, DefenderAction::moveUp) << backend;
+    EXPECT_EQ(values[1].best, DefenderAction::moveLeft) << backend;
     EXPECT_EQ(values[2].best, DefenderAction::moveUp) << "the second team's learner at world x 2500 walks to -x: its moveUp";
     EXPECT_EQ(values[0].bestValue, values[0].values[values[0].best]);
   }
@@ -105,7 +143,7 @@ TEST(RolloutEvaluatorTest, TheValuesDoNotDependOnTheNumberOfThreads)
   for(int i = 0; i < 6; ++i)
     states.push_back(start(Vector2f(-3000.f + 300.f * i, 200.f * i - 600.f), Vector2f(-500.f * i, 400.f), Vector2f(200.f, -100.f * i)));
   const DefenderPolicy up = constant(DefenderAction::moveUp);
-  for(const MCSDAParameters::Backend backend : {MCSDAParameters::simplified, MCSDAParameters::fullSimulator})
+  for(const char* backend : {"simplified", "fullSimulator"})
   {
     parameters.backend = backend;
     const std::vector<ActionValues> one = RolloutEvaluator(model(), parameters, 1).evaluate(states, up, 3, 7);

@@ -1,19 +1,26 @@
 /**
  * @file SimplifiedForwardModelTest.cpp
  *
- * Tests of the reward, the feasibility rule and the simplified forward model: the learner walks
+ * Tests of the reward and the simplified forward model (the back-end simplified): the learner walks
  * its action's axis, the ball rolls and stops as the simulator's does, interceptions hold the
  * ball, opponents at the ball kick it towards the learner's goal, and rollouts prefer walking to
  * the ball.
  */
 
-#include "Learning/Training/ActionFeasibility.h"
 #include "Learning/Training/DefenderReward.h"
-#include "Learning/Training/SimplifiedForwardModel.h"
+#include "Learning/Training/Rollouts/Simplified/SimplifiedForwardModel.h"
 #include "TrainingTestSupport.h"
 #include <gtest/gtest.h>
 
 using namespace TrainingTestSupport;
+
+namespace
+{
+  SimplifiedModelParameters simplified()
+  {
+    return backendParameters<SimplifiedModelParameters>("simplified");
+  }
+}
 
 TEST(DefenderRewardTest, OneAtTheBallZeroAtTheFieldDiagonal)
 {
@@ -22,37 +29,25 @@ TEST(DefenderRewardTest, OneAtTheBallZeroAtTheFieldDiagonal)
   EXPECT_FLOAT_EQ(defenderReward(Vector2f(0.f, 0.f), Vector2f(3000.f, 4000.f), 10000.f), 0.5f);
 }
 
-TEST(ActionFeasibilityTest, MovesThatLeaveTheFieldAreNotFeasibleStandAlwaysIs)
-{
-  const FieldDimensions& field = model().field;
-  const Vector2f nearLeftLine(0.f, field.yPosLeftSideline - 100.f);
-  EXPECT_FALSE(isFeasible(DefenderAction::moveLeft, nearLeftLine, field, 300.f, 0.f));
-  EXPECT_TRUE(isFeasible(DefenderAction::moveRight, nearLeftLine, field, 300.f, 0.f));
-  EXPECT_TRUE(isFeasible(DefenderAction::moveLeft, nearLeftLine, field, 300.f, 250.f)) << "the margin allows it";
-  const Vector2f nearOwnGoalLine(field.xPosOwnGroundLine + 100.f, 0.f);
-  EXPECT_FALSE(isFeasible(DefenderAction::moveDown, nearOwnGoalLine, field, 300.f, 0.f));
-  EXPECT_TRUE(isFeasible(DefenderAction::stand, Vector2f(1e5f, 1e5f), field, 300.f, 0.f));
-}
-
 TEST(SimplifiedForwardModelTest, TheLearnerWalksAlongItsActionsAxis)
 {
-  MCSDAParameters parameters = TrainingTestSupport::parameters();
-  parameters.simplifiedModel.learnerSpeedNoise = 0.f;
-  parameters.simplifiedModel.learnerDriftNoise = 0.f;
-  const SimplifiedForwardModel forwardModel(model(), parameters);
+  SimplifiedModelParameters parameters = simplified();
+  parameters.learnerSpeedNoise = 0.f;
+  parameters.learnerDriftNoise = 0.f;
+  const SimplifiedForwardModel forwardModel(rolloutSettings(), parameters);
   SimRandom random(3);
   FOREACH_ENUM(DefenderAction::Action, action)
   {
     SimplifiedForwardModel::State state = forwardModel.initialState(start(Vector2f(-2000.f, 0.f), Vector2f(2000.f, 2000.f)));
     forwardModel.step(state, action, random);
-    const Vector2f expected = Vector2f(-2000.f, 0.f) + DefenderAction::direction(action) * parameters.simplifiedModel.learnerSpeed * 0.5f;
+    const Vector2f expected = Vector2f(-2000.f, 0.f) + DefenderAction::direction(action) * parameters.learnerSpeed * 0.5f;
     EXPECT_NEAR((state.learner - expected).norm(), 0.f, 1.f) << TypeRegistry::getEnumName(action);
   }
 }
 
 TEST(SimplifiedForwardModelTest, TheSecondTeamsLearnerIsModelledInItsOwnFrame)
 {
-  const SimplifiedForwardModel forwardModel(model(), TrainingTestSupport::parameters());
+  const SimplifiedForwardModel forwardModel(rolloutSettings(), simplified());
   const SimplifiedForwardModel::State state = forwardModel.initialState(start(Vector2f(2000.f, 500.f), Vector2f(-1000.f, -300.f), Vector2f(100.f, 0.f), 1));
   EXPECT_NEAR((state.learner - Vector2f(-2000.f, -500.f)).norm(), 0.f, 0.1f);
   EXPECT_NEAR((state.ball - Vector2f(1000.f, 300.f)).norm(), 0.f, 0.1f);
@@ -61,8 +56,7 @@ TEST(SimplifiedForwardModelTest, TheSecondTeamsLearnerIsModelledInItsOwnFrame)
 
 TEST(SimplifiedForwardModelTest, TheBallRollsWithTheSimulatorsDecelerationAndStops)
 {
-  const MCSDAParameters parameters = TrainingTestSupport::parameters();
-  const SimplifiedForwardModel forwardModel(model(), parameters);
+  const SimplifiedForwardModel forwardModel(rolloutSettings(), simplified());
   SimRandom random(5);
   SimplifiedForwardModel::State state = forwardModel.initialState(start(Vector2f(-4000.f, -2500.f), Vector2f(-2000.f, 0.f), Vector2f(700.f, 0.f)));
   const float deceleration = model().ballDeceleration;
@@ -77,8 +71,7 @@ TEST(SimplifiedForwardModelTest, TheBallRollsWithTheSimulatorsDecelerationAndSto
 
 TEST(SimplifiedForwardModelTest, AnInterceptedBallStaysWithTheLearner)
 {
-  const MCSDAParameters parameters = TrainingTestSupport::parameters();
-  const SimplifiedForwardModel forwardModel(model(), parameters);
+  const SimplifiedForwardModel forwardModel(rolloutSettings(), simplified());
   SimRandom random(5);
   SimplifiedForwardModel::State state = forwardModel.initialState(start(Vector2f(-2000.f, 0.f), Vector2f(-1900.f, 0.f), Vector2f(-800.f, 0.f)));
   forwardModel.step(state, DefenderAction::stand, random);
@@ -88,10 +81,10 @@ TEST(SimplifiedForwardModelTest, AnInterceptedBallStaysWithTheLearner)
 
 TEST(SimplifiedForwardModelTest, AnOpponentAtTheBallKicksItTowardsTheLearnersGoal)
 {
-  MCSDAParameters parameters = TrainingTestSupport::parameters();
-  parameters.simplifiedModel.kickProbability = 1.f;
-  parameters.simplifiedModel.kickDirectionNoise = 0.f;
-  const SimplifiedForwardModel forwardModel(model(), parameters);
+  SimplifiedModelParameters parameters = simplified();
+  parameters.kickProbability = 1.f;
+  parameters.kickDirectionNoise = 0.f;
+  const SimplifiedForwardModel forwardModel(rolloutSettings(), parameters);
   SimRandom random(9);
   SimplifiedForwardModel::State state;
   state.learner = Vector2f(-3500.f, 2000.f);
@@ -106,7 +99,7 @@ TEST(SimplifiedForwardModelTest, AnOpponentAtTheBallKicksItTowardsTheLearnersGoa
 TEST(SimplifiedForwardModelTest, RolloutsValueWalkingToTheBallHighest)
 {
   const MCSDAParameters parameters = TrainingTestSupport::parameters();
-  const SimplifiedForwardModel forwardModel(model(), parameters);
+  const SimplifiedForwardModel forwardModel(rolloutSettings(parameters), simplified());
   const DefenderPolicy standing = constant(DefenderAction::stand);
   const RolloutStart ballAhead = start(Vector2f(-3000.f, 0.f), Vector2f(-1000.f, 0.f));
   SimRandom random(11);

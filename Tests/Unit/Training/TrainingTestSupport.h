@@ -9,7 +9,11 @@
 
 #include "Learning/Dataset/DefenderDataset.h"
 #include "Learning/Training/MCSDAParametersFile.h"
+#include "Learning/Training/RolloutEvaluator.h"
 #include "Learning/Training/RolloutStart.h"
+#include "Platform/File.h"
+#include "Learning/Training/Rollouts/FullSimulator/FullSimulatorRollout.h"
+#include "Learning/Training/Rollouts/Simplified/SimplifiedForwardModel.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/SimModel.h"
@@ -37,8 +41,23 @@ namespace TrainingTestSupport
   inline MCSDAParameters parameters()
   {
     MCSDAParameters result;
-    EXPECT_TRUE(readMCSDAParameters(configDirectory() + "/Learning/mcsda.cfg", result));
+    EXPECT_TRUE(readMCSDAParameters(configDirectory(), configDirectory() + "/Learning/mcsda.cfg", result));
     return result;
+  }
+
+  /** What the shipped parameters give every rollout back-end. */
+  inline RolloutSettings rolloutSettings(const MCSDAParameters& parameters = TrainingTestSupport::parameters())
+  {
+    return RolloutEvaluator::settings(model(), parameters);
+  }
+
+  /** A back-end's shipped parameters, Config/Learning/Rollouts/<name>.cfg. */
+  template<typename Parameters> Parameters backendParameters(const std::string& name)
+  {
+    std::string text;
+    const std::string file = RolloutBackends::parametersFile(configDirectory() + "/Learning/Rollouts", name);
+    EXPECT_TRUE(File::readText(file, text)) << file;
+    return RolloutBackends::readParameters<Parameters>(text, file);
   }
 
   /**

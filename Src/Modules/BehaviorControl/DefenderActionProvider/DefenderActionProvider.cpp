@@ -20,6 +20,7 @@ DefenderFeatures DefenderActionProvider::features(const RobotPose& robotPose, co
 
 void DefenderActionProvider::update(DefenderAction& theDefenderAction)
 {
+  theDefenderAction.decisionPeriod = decisionPeriod;
   const bool due = theDefenderAction.timeWhenDecided == 0 || theFrameInfo.time < theDefenderAction.timeWhenDecided ||
     static_cast<int>(theFrameInfo.time - theDefenderAction.timeWhenDecided) >= decisionPeriod;
   if(!due)

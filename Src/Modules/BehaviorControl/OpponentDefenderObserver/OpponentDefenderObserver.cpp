@@ -315,7 +315,7 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
     distanceSum += (lastOnField - theRobotPose.translation).norm();
     ++distanceCount;
   }
-  if(static_cast<int>(theFrameInfo.time - periodStart) >= decisionPeriod)
+  if(static_cast<int>(theFrameInfo.time - periodStart) >= theDefenderAction.decisionPeriod)
   {
     pending.push_back({periodStart, theFrameInfo.time, periodPlaying, startFeatures, distanceCount ? distanceSum / static_cast<float>(distanceCount) : 0.f});
     beginPeriod();
@@ -332,7 +332,7 @@ void OpponentDefenderObserver::update(DefenderDemonstrations& demonstrations)
     }
     pending.erase(pending.begin());
   }
-  const unsigned keep = static_cast<unsigned>(decisionPeriod + 2 * windowMargin + 1000);
+  const unsigned keep = static_cast<unsigned>(theDefenderAction.decisionPeriod + 2 * windowMargin + 1000);
   while(!observations.empty() && observations.front().time + keep < theFrameInfo.time)
     observations.erase(observations.begin());
 }

@@ -22,7 +22,8 @@
  *   evidenceTimeConstant; the defender is the track with at least minEvidence that has
  *   evidenceDominance times the evidence of every other track (a robot that the rule points at
  *   for a moment, while the defender walks to its new position, does not take over).
- * - Recognition: the velocity of a decision period is the least-squares slope of the track's
+ * - Recognition: the demonstrations are cut into the own defender's decision periods
+ *   (DefenderAction::decisionPeriod, DefenderActionProvider's parameter). The velocity of a period is the least-squares slope of the track's
  *   positions over a window that extends windowMargin before and after the period (a longer
  *   window averages the time-correlated obstacle error out; being centred on the period, it
  *   gives the period's mean velocity also while the defender accelerates). Turned into the
@@ -42,6 +43,7 @@
 
 #pragma once
 
+#include "Representations/BehaviorControl/DefenderAction.h"
 #include "Representations/BehaviorControl/DefenderDemonstrations.h"
 #include "Representations/BehaviorControl/FieldBall.h"
 #include "Representations/Communication/GameInfo.h"
@@ -58,6 +60,7 @@
 MODULE(OpponentDefenderObserver,
 {,
   REQUIRES(BallModel),
+  REQUIRES(DefenderAction),
   REQUIRES(FieldBall),
   REQUIRES(FieldDimensions),
   REQUIRES(FrameInfo),
@@ -69,7 +72,6 @@ MODULE(OpponentDefenderObserver,
   PROVIDES(DefenderDemonstrations),
   LOADS_PARAMETERS(
   {,
-    (int) decisionPeriod, /**< The length of a demonstration (ms), as the defender's decision period. */
     (float) standSpeed, /**< Slower than this (mm/s) is stand. */
     (float) keeperDistance, /**< An opponent this close to its goal centre is its goalkeeper (mm). */
     (bool) requireGoalkeeper, /**< Identify only while the goalkeeper is seen too (then the defender is in range as well). */

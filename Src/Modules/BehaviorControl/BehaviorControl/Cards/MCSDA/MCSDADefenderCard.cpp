@@ -3,9 +3,10 @@
  *
  * This file implements the MCSDA defender (Riccio, Capobianco, Nardi, RoboCup 2016): the robot
  * with the player number defenderNumber, while the game is playing, executes the action that
- * its learned policy chose for the current decision period (DefenderAction): it walks along the
- * field axes at walkSpeed (moveUp towards the opponent goal, moveDown, moveLeft, moveRight) or
- * stands, always turning to face and look at the ball, and never walking out of the field. When
+ * its learned policy chose for the current decision period (DefenderAction), walking as
+ * DefenderMotion says (along the field axes: moveUp towards the opponent goal, moveDown, moveLeft,
+ * moveRight, or standing; always turning to face and look at the ball, never walking out of the
+ * field), with the parameters `motion` that the trainer's rollouts read from the same file. When
  * it sees the ball within clearDistance (in the own half, if clearOnlyInOwnHalf), it goes to the
  * ball and kicks it towards the opponent goal; it returns to the policy when the ball is farther
  * by clearHysteresis or after the kick. It replaces the defender card in the normalPlay deck.
@@ -25,8 +26,8 @@
 #include "Representations/Modeling/RobotPose.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
 #include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
+#include "Tools/BehaviorControl/DefenderMotion.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
-#include "Tools/Math/BHMath.h"
 
 CARD(MCSDADefenderCard,
 {,
@@ -46,9 +47,7 @@ CARD(MCSDADefenderCard,
   {,
     (int) defenderNumber, /**< The player number of the defender. */
     (BehaviorStatus::Activity) activity, /**< What the card reports as the robot's activity. */
-    (float) walkSpeed, /**< The speed of the move actions (fraction of the maximum). */
-    (float) turnGain, /**< Turn speed ratio per radian off the ball direction. */
-    (float) fieldMargin, /**< Moves that would leave the field lines by more than this are not made (mm). */
+    (DefenderMotionParameters) motion, /**< How the actions are walked (also the trainer's). */
     (float) clearDistance, /**< A ball seen closer than this is cleared (mm). */
     (float) clearHysteresis, /**< Clearing stops when the ball is this much farther (mm). */
     (bool) clearOnlyInOwnHalf, /**< Whether only balls in the own half are cleared. */
@@ -110,16 +109,11 @@ class MCSDADefenderCard : public MCSDADefenderCardBase
   /** Walks along the field axis of an action (or stands), turning towards the ball. */
   void executeAction(DefenderAction::Action move)
   {
-    Vector2f direction = DefenderAction::direction(move);
-    const Vector2f next = theRobotPose.translation + direction * 300.f;
-    if(std::abs(next.x()) > theFieldDimensions.xPosOpponentGroundLine + fieldMargin || std::abs(next.y()) > theFieldDimensions.yPosLeftSideline + fieldMargin)
-      direction = Vector2f::Zero();
-    const Angle toBall = theFieldBall.positionRelative.squaredNorm() > 1.f ? theFieldBall.positionRelative.angle() : 0.f;
-    const float turn = clip(turnGain * toBall, -1.f, 1.f);
-    if(direction.isZero() && std::abs(toBall) < 10_deg)
+    const DefenderWalk walk = DefenderMotion::walk(move, theRobotPose, theFieldBall.positionRelative, theFieldDimensions, motion);
+    if(walk.stand)
       theStandSkill();
     else
-      theWalkAtRelativeSpeedSkill(Pose2f(turn, direction.rotated(-theRobotPose.rotation) * walkSpeed));
+      theWalkAtRelativeSpeedSkill(walk.speed);
   }
 
   /** Whether the ball is seen closer than distance (and in the own half, if required). */

@@ -1,14 +1,15 @@
 /**
- * @file Learning/Training/SimplifiedForwardModel.cpp
+ * @file Learning/Training/Rollouts/Simplified/SimplifiedForwardModel.cpp
  */
 
 #include "SimplifiedForwardModel.h"
-#include "ActionFeasibility.h"
-#include "DefenderReward.h"
+#include "Learning/Training/DefenderReward.h"
 #include <algorithm>
 #include <cmath>
 
-SimplifiedForwardModel::SimplifiedForwardModel(const SimModel& model, const MCSDAParameters& parameters) : model(model), parameters(parameters), ownGoal(model.field.xPosOwnGroundLine, 0.f)
+MCSDA_ROLLOUT_BACKEND(SimplifiedForwardModel, SimplifiedModelParameters, "simplified", "the learner and the ball in a simple model with noise; opponents near the ball kick it");
+
+SimplifiedForwardModel::SimplifiedForwardModel(const RolloutSettings& settings, const SimplifiedModelParameters& parameters) : settings(settings), model(*settings.model), parameters(parameters), ownGoal(model.field.xPosOwnGroundLine, 0.f)
 {}
 
 SimplifiedForwardModel::State SimplifiedForwardModel::initialState(const RolloutStart& start) const
@@ -35,27 +36,27 @@ DefenderFeatures SimplifiedForwardModel::features(const State& state)
 
 void SimplifiedForwardModel::step(State& state, DefenderAction::Action action, SimRandom& random) const
 {
-  const SimplifiedModelParameters& p = parameters.simplifiedModel;
+  const SimplifiedModelParameters& p = parameters;
   const FieldDimensions& field = model.field;
-  if(!isFeasible(action, state.learner, field, parameters.feasibilityLookahead, parameters.fieldMargin))
+  if(!DefenderMotion::isFeasible(action, state.learner, field, settings.motion))
     action = DefenderAction::stand;
   const Vector2f direction = DefenderAction::direction(action);
-  const float period = static_cast<float>(parameters.decisionPeriod) / 1000.f;
+  const float period = static_cast<float>(settings.decisionPeriod) / 1000.f;
   // Both numbers are drawn for every action, so that rollouts of different actions on the same
   // random stream stay aligned (common random numbers).
   const float speedFactor = std::max(0.f, 1.f + random.normal(p.learnerSpeedNoise));
   const float drift = random.normal(p.learnerDriftNoise);
   const Vector2f walk = direction * (p.learnerSpeed * speedFactor) + Vector2f(-direction.y(), direction.x()) * (drift / period);
 
-  const int subSteps = std::max(1, parameters.decisionPeriod / std::max(1, p.stepDuration));
+  const int subSteps = std::max(1, settings.decisionPeriod / std::max(1, p.stepDuration));
   const float dt = period / static_cast<float>(subSteps);
   const float kickChance = 1.f - std::pow(1.f - std::clamp(p.kickProbability, 0.f, 1.f), 1.f / static_cast<float>(subSteps));
   const float deceleration = model.ballDeceleration;
   for(int s = 0; s < subSteps; ++s)
   {
     state.learner += walk * dt;
-    state.learner.x() = std::clamp(state.learner.x(), -field.xPosOpponentGroundLine - parameters.fieldMargin, field.xPosOpponentGroundLine + parameters.fieldMargin);
-    state.learner.y() = std::clamp(state.learner.y(), -field.yPosLeftSideline - parameters.fieldMargin, field.yPosLeftSideline + parameters.fieldMargin);
+    state.learner.x() = std::clamp(state.learner.x(), -field.xPosOpponentGroundLine - settings.motion.fieldMargin, field.xPosOpponentGroundLine + settings.motion.fieldMargin);
+    state.learner.y() = std::clamp(state.learner.y(), -field.yPosLeftSideline - settings.motion.fieldMargin, field.yPosLeftSideline + settings.motion.fieldMargin);
 
     // The ball rolls (constant deceleration) unless the learner controls it.
     const float learnerDistance = (state.learner - state.ball).norm();
@@ -98,13 +99,13 @@ float SimplifiedForwardModel::rollout(const RolloutStart& start, DefenderAction:
 {
   const Pose2f ownToWorld = SimModel::teamToWorld(start.team);
   State state = initialState(start);
-  state.ball += Vector2f(random.normal(parameters.ballPositionNoise), random.normal(parameters.ballPositionNoise));
-  state.ballVelocity += Vector2f(random.normal(parameters.ballVelocityNoise), random.normal(parameters.ballVelocityNoise));
+  state.ball += Vector2f(random.normal(settings.ballPositionNoise), random.normal(settings.ballPositionNoise));
+  state.ballVelocity += Vector2f(random.normal(settings.ballVelocityNoise), random.normal(settings.ballVelocityNoise));
   const float diagonal = model.fieldDiagonal();
   float value = 0.f;
   if(trace)
     trace->add(ownToWorld * state.learner, ownToWorld * state.ball);
-  for(int h = 0; h < parameters.horizon; ++h)
+  for(int h = 0; h < settings.horizon; ++h)
   {
     step(state, h == 0 ? first : policy.decide(features(state)), random);
     value += defenderReward(state.learner, state.ball, diagonal);
