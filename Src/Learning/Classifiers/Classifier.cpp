@@ -6,6 +6,7 @@
 
 #include "Classifier.h"
 #include "Learning/Classifiers/TreeExport.h"
+#include "Simulation/World/RandomStreams.h"
 #include <opencv2/ml.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -123,7 +124,7 @@ Classifier::Classifier(const std::vector<DefenderSample>& samples, const PolicyL
   }
   // RTrees draws its bootstrap samples and split features, ANN_MLP its initial weights from the
   // calling thread's cv::theRNG(): seeded here, training depends on nothing but its input.
-  cv::theRNG() = cv::RNG(settings.seed);
+  cv::theRNG() = cv::RNG(streamSeed(settings.seed, RandomStream::classifier));
   model->model = train(features, samples, settings);
 }
 

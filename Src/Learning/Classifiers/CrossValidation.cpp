@@ -9,7 +9,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
+#include "Simulation/World/RandomStreams.h"
+#include "Simulation/World/SimRandom.h"
 #include <stdexcept>
 
 std::vector<int> stratifiedFolds(const std::vector<DefenderSample>& samples, int folds, std::uint64_t seed)
@@ -17,14 +18,14 @@ std::vector<int> stratifiedFolds(const std::vector<DefenderSample>& samples, int
   std::vector<std::vector<std::size_t>> byAction(DefenderAction::numOfActions);
   for(std::size_t i = 0; i < samples.size(); ++i)
     byAction[samples[i].action].push_back(i);
-  std::mt19937_64 random(seed);
+  SimRandom random(streamSeed(seed, RandomStream::crossValidationFolds));
   std::vector<int> fold(samples.size(), 0);
   int next = 0;
   for(std::vector<std::size_t>& indices : byAction)
   {
     // A Fisher-Yates shuffle of our own: std::shuffle's order differs between standard libraries.
     for(std::size_t i = indices.size(); i > 1; --i)
-      std::swap(indices[i - 1], indices[random() % i]);
+      std::swap(indices[i - 1], indices[random.next() % i]);
     for(const std::size_t index : indices)
     {
       fold[index] = next;

@@ -6,7 +6,7 @@
 #include "SearchRecord.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 
-DecisionSearch::DecisionSearch(const Match& match, const MCSDAParameters& parameters, int threads) : parameters(parameters), evaluator(match.model(), this->parameters, threads), seed(RolloutEvaluator::streamSeed(match.setup().seed, 7)), lastDecision(match.model().robots.size(), 0u)
+DecisionSearch::DecisionSearch(const Match& match, const MCSDAParameters& parameters, int threads) : parameters(parameters), evaluator(match.model(), this->parameters, threads), seed(streamSeed(match.setup().seed, RandomStream::decisionSearch)), lastDecision(match.model().robots.size(), 0u)
 {}
 
 std::vector<MatchLogSearch> DecisionSearch::searchLastStep(Match& match)

@@ -5,10 +5,11 @@
 #include "MCSDATrainer.h"
 #include "SearchRecord.h"
 #include "Simulation/Match/MatchLogCrc.h"
+#include "Simulation/World/RandomStreams.h"
+#include "Simulation/World/SimRandom.h"
 #include "Tools/Streams/OutStreams.h"
 #include <algorithm>
 #include <chrono>
-#include <random>
 #include <stdexcept>
 
 MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads) : model(model), parameters(parameters), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
@@ -25,7 +26,7 @@ std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, const
   text << parameters;
   motion << parameters.motion;
   const std::string bytes = text.text() + motion.text() + std::to_string(parameters.decisionPeriod) + "\n" + backendParameters;
-  return RolloutEvaluator::streamSeed(seed, MatchLogCrc::compute(bytes.data(), bytes.size()), bytes.size());
+  return RandomStreams::mix(RandomStreams::mix(seed, MatchLogCrc::compute(bytes.data(), bytes.size())), bytes.size());
 }
 
 PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed)
@@ -45,13 +46,13 @@ std::vector<DefenderSample> MCSDATrainer::imitationSet(const std::vector<Defende
 {
   if(count <= 0 || static_cast<std::size_t>(count) >= demonstrations.size())
     return demonstrations;
-  // A partial Fisher-Yates draw with a portable generator (no std::uniform_int_distribution), kept in file order.
+  // A partial Fisher-Yates draw (no std::uniform_int_distribution: portable), kept in file order.
   std::vector<std::size_t> indices(demonstrations.size());
   for(std::size_t i = 0; i < indices.size(); ++i)
     indices[i] = i;
-  std::mt19937_64 random(seed ^ 0x64656d6f6e737472ull);
+  SimRandom random(streamSeed(seed, RandomStream::imitationSet));
   for(std::size_t i = 0; i < static_cast<std::size_t>(count); ++i)
-    std::swap(indices[i], indices[i + static_cast<std::size_t>(random() % (indices.size() - i))]);
+    std::swap(indices[i], indices[i + static_cast<std::size_t>(random.next() % (indices.size() - i))]);
   indices.resize(static_cast<std::size_t>(count));
   std::sort(indices.begin(), indices.end());
   std::vector<DefenderSample> chosen;

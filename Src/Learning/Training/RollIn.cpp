@@ -18,7 +18,7 @@ std::unique_ptr<Match> RollIn::prepare(std::uint64_t seed, int iteration) const
   MatchSetup setup;
   setup.configDirectory = configDirectory;
   setup.scenarios = {parameters.learnerScenario, parameters.opponentScenario};
-  setup.seed = RolloutEvaluator::streamSeed(seed, 3, static_cast<std::uint64_t>(iteration));
+  setup.seed = streamSeed(seed, RandomStream::rollInMatch, {static_cast<std::uint64_t>(iteration)});
   setup.kickOffTeam = iteration % 2;
   setup.startPlaying = true;
   return std::make_unique<Match>(setup, model);
@@ -38,7 +38,7 @@ std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64
     throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in the first team");
   installPolicy(match, learner, policy);
 
-  SimRandom random(RolloutEvaluator::streamSeed(seed, 4, static_cast<std::uint64_t>(iteration)));
+  SimRandom random(streamSeed(seed, RandomStream::rollInWarmUp, {static_cast<std::uint64_t>(iteration)}));
   const unsigned warmUp = static_cast<unsigned>(random.uniform() * static_cast<float>(std::max(0, parameters.maxWarmUp)));
   const unsigned giveUp = warmUp + static_cast<unsigned>(std::max(0, parameters.maxRollInTime));
   const DefenderAction& decision = match.robot(learner).process().get<DefenderAction>("DefenderAction");

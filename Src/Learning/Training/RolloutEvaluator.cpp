@@ -23,21 +23,6 @@ RolloutSettings RolloutEvaluator::settings(const SimModel& model, const MCSDAPar
   return settings;
 }
 
-std::uint64_t RolloutEvaluator::streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d)
-{
-  // splitmix64 over the numbers in turn: nearby inputs give unrelated seeds.
-  std::uint64_t x = seed;
-  for(const std::uint64_t part : {a, b, c, d})
-  {
-    x ^= part + 0x9e3779b97f4a7c15ull + (x << 6) + (x >> 2);
-    x += 0x9e3779b97f4a7c15ull;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-    x ^= x >> 31;
-  }
-  return x;
-}
-
 std::vector<DefenderAction::Action> RolloutEvaluator::actionsToEvaluate(const RolloutStart& state, std::uint64_t seed, int iteration, int index) const
 {
   const Vector2f position = SimModel::teamToWorld(state.team).inverse() * state.world.robots[state.learner].pose.translation;
@@ -48,7 +33,7 @@ std::vector<DefenderAction::Action> RolloutEvaluator::actionsToEvaluate(const Ro
   if(parameters.actionSubsample > 0 && parameters.actionSubsample < static_cast<int>(actions.size()))
   {
     // A random subset, kept in enum order (partial Fisher-Yates shuffle).
-    SimRandom random(streamSeed(seed, 1, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)));
+    SimRandom random(streamSeed(seed, RandomStream::rolloutActions, {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)}));
     for(int i = 0; i < parameters.actionSubsample; ++i)
       std::swap(actions[i], actions[i + static_cast<int>(random.next() % (actions.size() - i))]);
     actions.resize(parameters.actionSubsample);
@@ -76,7 +61,7 @@ std::vector<ActionValues> RolloutEvaluator::evaluate(const std::vector<RolloutSt
   MatchSeries::runInParallel(tasks.size(), threads, [&](std::size_t i) {
     const Task& task = tasks[i];
     // Common random numbers: simulation k of every action draws from the same stream.
-    SimRandom random(streamSeed(seed, 2, static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(task.state), static_cast<std::uint64_t>(task.simulation)));
+    SimRandom random(streamSeed(seed, RandomStream::rollouts, {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(task.state), static_cast<std::uint64_t>(task.simulation)}));
     const RolloutStart& start = states[task.state];
     RolloutTrace* course = trace ? &traces[i] : nullptr;
     returns[i] = backend->rollout(start, task.action, policy, random, course);

@@ -5,7 +5,7 @@
  * (all of them, or actionSubsample drawn at random), each evaluated by K Monte Carlo rollouts of
  * horizon H on the back-end that parameters.backend names (Rollouts/RolloutBackend.h); V(s, a) is the mean summed reward, the label the argmax
  * (ties to the earlier action). All rollouts of all states run in parallel; every rollout has
- * its own random generator derived from (seed, iteration, state, simulation), so the result does
+ * its own random generator, the stream rollouts of (seed, iteration, state, simulation) (RandomStreams.h), so the result does
  * not depend on the number of threads. Simulation k of each action uses the same generator
  * (common random numbers): the actions are compared under the same ball noise and kicks, so
  * that small differences between them are not drowned by noise they share.
@@ -18,6 +18,7 @@
 #include "RolloutStart.h"
 #include "RolloutTrace.h"
 #include "Rollouts/RolloutBackend.h"
+#include "Simulation/World/RandomStreams.h"
 #include "Simulation/World/SimModel.h"
 #include <array>
 #include <cstdint>
@@ -53,9 +54,6 @@ public:
 
   /** The actions evaluated in a state (feasible, sub-sampled). */
   std::vector<DefenderAction::Action> actionsToEvaluate(const RolloutStart& state, std::uint64_t seed, int iteration, int index) const;
-
-  /** A seed for one stream of the training, different for every combination of the numbers. */
-  static std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0, std::uint64_t d = 0);
 
 private:
   const SimModel& model;

@@ -4,6 +4,7 @@
 
 #include "Match.h"
 #include "Simulation/Scene/SceneLoader.h"
+#include "Simulation/World/RandomStreams.h"
 #include "Simulation/World/SimReferee.h"
 #include "Simulation/World/SimWorld.h"
 #include <chrono>
@@ -14,12 +15,6 @@ namespace
   {
     const SceneModel scene = SceneLoader::load(setup.scene);
     return SimModel::build(scene, setup.configDirectory);
-  }
-
-  /** A seed for a sub-generator that differs for every stream of a match. */
-  std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream)
-  {
-    return SimRandom(seed ^ (0x51ed2701u * (stream + 1))).next();
   }
 }
 
@@ -44,9 +39,9 @@ void Match::init()
   world = SimWorld::initialState(simModel, matchSetup.seed, matchSetup.kickOffTeam);
   if(matchSetup.startPlaying)
     SimReferee::startPlaying(simModel, world);
-  communication = std::make_unique<SimulatedTeamCommunication>(simModel, streamSeed(matchSetup.seed, 1000));
+  communication = std::make_unique<SimulatedTeamCommunication>(simModel, streamSeed(matchSetup.seed, RandomStream::teamCommunication));
   for(int i = 0; i < world.robotCount; ++i)
-    robots.push_back(std::make_unique<SimulatedRobot>(simModel, i, matchSetup.configDirectory, matchSetup.scenarios[simModel.robots[i].team], streamSeed(matchSetup.seed, static_cast<std::uint64_t>(i))));
+    robots.push_back(std::make_unique<SimulatedRobot>(simModel, i, matchSetup.configDirectory, matchSetup.scenarios[simModel.robots[i].team], memberSeed(matchSetup.seed, RandomStream::robotPerception, static_cast<std::uint64_t>(i))));
   ballHistory.emplace_back(world.time, world.ball);
 }
 

@@ -80,7 +80,15 @@ TEST(RollInTest, YieldsTStatesOfPlayWithThePerceivedFeaturesDeterministically)
     EXPECT_EQ(again[i].world.time, states[i].world.time);
     EXPECT_EQ(again[i].features.robot, states[i].features.robot);
   }
-  EXPECT_NE(rollIn.play(policy, 5, 4)[0].world.ball.position, states[0].world.ball.position) << "another iteration, another roll-in";
+  // Another iteration plays another match (its seed is another stream index): somewhere in its T
+  // states the world differs (the first state may be the kick-off of both).
+  const std::vector<RolloutStart> other = rollIn.play(policy, 5, 4);
+  ASSERT_EQ(other.size(), states.size());
+  bool differs = false;
+  for(std::size_t i = 0; i < states.size(); ++i)
+    differs = differs || other[i].world.time != states[i].world.time || other[i].world.ball.position != states[i].world.ball.position ||
+      other[i].world.robots[other[i].learner].pose.translation != states[i].world.robots[states[i].learner].pose.translation;
+  EXPECT_TRUE(differs) << "another iteration, another roll-in";
 }
 
 TEST(MCSDATrainerTest, IterationsAggregateTLabelsAndRetrain)
