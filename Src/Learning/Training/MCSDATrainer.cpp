@@ -5,25 +5,29 @@
 #include "MCSDATrainer.h"
 #include "SearchRecord.h"
 #include "Learning/SearchLog/SearchLog.h"
+#include "Simulation/World/RandomStreams.h"
+#include "Simulation/World/SimRandom.h"
 #include "Tools/Streams/Crc32.h"
 #include "Tools/Streams/OutStreams.h"
 #include <algorithm>
 #include <chrono>
-#include <random>
 #include <stdexcept>
 
 MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads) : model(model), parameters(parameters), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
 {
   state.seed = seed;
-  state.fingerprint = fingerprint(parameters, seed);
+  state.fingerprint = fingerprint(parameters, evaluator.backendParameters(), seed);
 }
 
-std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, std::uint64_t seed)
+std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, const std::string& backendParameters, std::uint64_t seed)
 {
-  OutMapString text;
+  // Everything the training depends on: mcsda.cfg's values, the defender's (decision period and
+  // motion, not streamed with the rest) and the back-end's parameter file.
+  OutMapString text, motion;
   text << parameters;
-  const std::string bytes = text.text();
-  return RolloutEvaluator::streamSeed(seed, Crc32::compute(bytes.data(), bytes.size()), bytes.size());
+  motion << parameters.motion;
+  const std::string bytes = text.text() + motion.text() + std::to_string(parameters.decisionPeriod) + "\n" + backendParameters;
+  return RandomStreams::mix(RandomStreams::mix(seed, Crc32::compute(bytes.data(), bytes.size())), bytes.size());
 }
 
 PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed)
@@ -43,13 +47,13 @@ std::vector<DefenderSample> MCSDATrainer::imitationSet(const std::vector<Defende
 {
   if(count <= 0 || static_cast<std::size_t>(count) >= demonstrations.size())
     return demonstrations;
-  // A partial Fisher-Yates draw with a portable generator (no std::uniform_int_distribution), kept in file order.
+  // A partial Fisher-Yates draw (no std::uniform_int_distribution: portable), kept in file order.
   std::vector<std::size_t> indices(demonstrations.size());
   for(std::size_t i = 0; i < indices.size(); ++i)
     indices[i] = i;
-  std::mt19937_64 random(seed ^ 0x64656d6f6e737472ull);
+  SimRandom random(streamSeed(seed, RandomStream::imitationSet));
   for(std::size_t i = 0; i < static_cast<std::size_t>(count); ++i)
-    std::swap(indices[i], indices[i + static_cast<std::size_t>(random() % (indices.size() - i))]);
+    std::swap(indices[i], indices[i + static_cast<std::size_t>(random.next() % (indices.size() - i))]);
   indices.resize(static_cast<std::size_t>(count));
   std::sort(indices.begin(), indices.end());
   std::vector<DefenderSample> chosen;
