@@ -20,6 +20,9 @@ add_compile_options(-Wall -Wextra)
 option(MCSDA_BUILD_TESTS "Build the test suite" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The command line (ring 3): options with CLI11, results as JSON with nlohmann-json (both header-only).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
@@ -100,12 +103,14 @@ file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
 set(MCSDA_RENDERING_COMMANDS ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/MatchCommand.cpp ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/RenderCommand.cpp)
 list(REMOVE_ITEM MCSDA_TOOLS_SOURCES ${MCSDA_RENDERING_COMMANDS})
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
-target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
+target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+# mcsda --version (on this file only, so that a new version recompiles nothing else).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/Src/Apps/Commands/CommandLine.cpp PROPERTIES COMPILE_DEFINITIONS "MCSDA_VERSION=\"${PROJECT_VERSION}\"")
 
 file(GLOB_RECURSE MCSDA_RENDERING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp)
 add_library(mcsda_rendering OBJECT ${MCSDA_RENDERING_SOURCES} ${MCSDA_RENDERING_COMMANDS})
-target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv)
+target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mcsda_rendering PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 add_executable(mcsda ${CMAKE_SOURCE_DIR}/Src/Apps/mcsda/Main.cpp)

@@ -59,6 +59,13 @@ foreach(header IN LISTS MCSDA_PLUGIN_HEADERS)
             -include ${CMAKE_SOURCE_DIR}/${header} -x c++ /dev/null)
 endforeach()
 
+# A test script (Tests/Scripts) given the mcsda binary, the configuration and a work folder of its
+# own; it passes when it prints the message.
+function(mcsda_script_test name script folder message)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/${script} $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/${folder})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+endfunction()
+
 # The command line: the self-check passes on the shipped configuration and fails clearly on a broken one.
 add_test(NAME App.SelfCheckPasses COMMAND mcsda selfcheck --config ${CMAKE_SOURCE_DIR}/Config)
 set_tests_properties(App.SelfCheckPasses PROPERTIES PASS_REGULAR_EXPRESSION "self-check passed")
@@ -80,11 +87,13 @@ set_tests_properties(App.SceneCheck.MeshImport PROPERTIES FAIL_REGULAR_EXPRESSIO
 add_test(NAME App.MatchShortGame COMMAND mcsda match --duration 60 --quiet --config ${CMAKE_SOURCE_DIR}/Config)
 set_tests_properties(App.MatchShortGame PROPERTIES PASS_REGULAR_EXPRESSION "score: [0-9]+ : [0-9]+.*defender")
 add_test(NAME App.MatchRejectsUnknownOption COMMAND mcsda match --bogus)
-set_tests_properties(App.MatchRejectsUnknownOption PROPERTIES PASS_REGULAR_EXPRESSION "unknown option '--bogus'")
-add_test(NAME App.MatchRejectsUnknownScenario COMMAND mcsda match --away NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
-set_tests_properties(App.MatchRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle'")
+set_tests_properties(App.MatchRejectsUnknownOption PROPERTIES PASS_REGULAR_EXPRESSION "^mcsda match: unknown option --bogus \\(see mcsda match --help\\)\n$")
+add_test(NAME App.MatchRejectsUnknownScenario COMMAND mcsda match --opponent NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
+set_tests_properties(App.MatchRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: Default, DirectAttack, MCSDA, PassingAttack\\)")
 add_test(NAME App.CollectRejectsUnknownScenario COMMAND mcsda collect --opponent NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
-set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle'")
+set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: Default, DirectAttack, MCSDA, PassingAttack\\)")
+# The program's exit codes and usage errors, as a shell sees them (Docs/CommandLine.md).
+mcsda_script_test(App.CommandLineExitCodesAndUsageErrors commandLine.sh CommandLine "command line: all checks passed")
 
 # ---------------------------------------------------------------------------------------------
 # Make/install-plugin (Docs/Integration.md) on small fake B-Human 2021-style trees written by the
@@ -107,14 +116,8 @@ set_tests_properties(App.LearnRejectsMissingDataset PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME App.LearnRejectsMissingDatasetExitsNonZero COMMAND mcsda learn ${CMAKE_CURRENT_BINARY_DIR}/no-such-dataset.dat)
 set_tests_properties(App.LearnRejectsMissingDatasetExitsNonZero PROPERTIES WILL_FAIL TRUE)
 add_test(NAME App.LearnRejectsUnknownClassifier COMMAND mcsda learn data.dat --classifier svm)
-set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_EXPRESSION "bad option '--classifier svm'")
+set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_EXPRESSION "^mcsda learn: --classifier: svm not in {tree,forest,knn,mlp} \\(see mcsda learn --help\\)\n$")
 
-# A test script (Tests/Scripts) given the mcsda binary, the configuration and a work folder of its
-# own; it passes when it prints the message.
-function(mcsda_script_test name script folder message)
-  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/${script} $<TARGET_FILE:mcsda> ${CMAKE_SOURCE_DIR}/Config ${CMAKE_CURRENT_BINARY_DIR}/${folder})
-  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
-endfunction()
 
 # ---- mcsda train and mcsda evaluate (Docs/MCSDA.md, "The MCSDA trainer") ----
 # Killed (SIGKILL) or interrupted (Ctrl-C) mid-training and resumed: the same policy and dataset,

@@ -12,7 +12,7 @@ CHROMIUM="$(command -v chromium-headless-shell || command -v chromium || true)"
 [ -n "$CHROMIUM" ] || fail "no chromium-headless-shell (Make/setup installs it)"
 command -v node > /dev/null || fail "no node (Make/setup installs nodejs)"
 
-"$MCSDA" match --duration 10 --home MCSDA --away DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
+"$MCSDA" match --duration 10 --learner MCSDA --opponent DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
 # 3 s at 30 fps: 91 frames.
 "$MCSDA" render match.log --from 4 --to 7 --size 640x360 --out replay.mp4 --quiet > /dev/null
 printf '<!DOCTYPE html>\n<html><body><video id="v" muted playsinline preload="auto" src="replay.mp4"></video></body></html>\n' > page.html

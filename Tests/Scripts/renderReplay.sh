@@ -9,7 +9,7 @@ set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/scriptSupport.sh"
 
-"$MCSDA" match --duration 20 --home MCSDA --away DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
+"$MCSDA" match --duration 20 --learner MCSDA --opponent DirectAttack --log match.log --config "$CONFIG" --quiet > /dev/null
 
 # 2 s at 30 fps from 5 s: 61 frames.
 "$MCSDA" render match.log --from 5 --to 7 --size 320x240 --fps 30 --out replay.mp4 --quiet > render.txt
@@ -34,6 +34,6 @@ expect 2 "cut.log: byte" "$MCSDA" render cut.log --out a.mp4
 expect 2 "unknown camera 'sky'" "$MCSDA" render match.log --camera sky --out a.mp4
 expect 2 "must be even" "$MCSDA" render match.log --size 321x240 --out a.mp4
 expect 1 "cannot write" "$MCSDA" render match.log --from 5 --to 6 --out /proc/replay.mp4
-expect 2 "unknown option '--colour'" "$MCSDA" render match.log --colour red
+expect 2 "^mcsda render: unknown option --colour (see mcsda render --help)$" "$MCSDA" render match.log --colour red
 [ ! -e a.mp4 ] || fail "a video was written for bad input"
 echo "render replay: all checks passed"

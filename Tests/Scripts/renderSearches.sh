@@ -36,7 +36,7 @@ frames="$(ffprobe -v error -count_frames -select_streams v:0 -show_entries strea
 "$MCSDA" render logs/iteration3.log --png "$first" --camera top --size 640x360 --out search.png > /dev/null || fail "a still of a search"
 
 # A match of the MCSDA defender with its decisions searched: the log holds them, the table counts them.
-"$MCSDA" match --duration 20 --home MCSDA --away DirectAttack --log searched.log --search --config "$CONFIG" --quiet > match.txt
+"$MCSDA" match --duration 20 --learner MCSDA --opponent DirectAttack --log searched.log --search --config "$CONFIG" --quiet > match.txt
 grep -q "MCSDA searches: [1-9][0-9]* decisions; the policy chose the search's best action in" match.txt || fail "match --search: $(cat match.txt)"
 "$MCSDA" log info searched.log | grep -q "the policy chose the best action: " || fail "log info shows no agreement: $("$MCSDA" log info searched.log)"
 "$MCSDA" render searched.log --searches --fps 2 --size 320x240 --out searched.mp4 --quiet > /dev/null || fail "rendering a searched match"
@@ -45,7 +45,7 @@ grep -q "MCSDA searches: [1-9][0-9]* decisions; the policy chose the search's be
 expect 2 "plain.log: --searches, but the log holds no MCSDA searches" "$MCSDA" render plain.log --searches --out none.mp4
 expect 1 "cannot create the folder /proc/logs" "$MCSDA" train --demonstrations demos.dat --work training2 --policies training2 --iterations 1 \
   --log /proc/logs --config "$CONFIG" --quiet
-expect 2 "bad option '--log-every 0'" "$MCSDA" train --demonstrations demos.dat --log-every 0
+expect 2 "^mcsda train: --log-every: 0 is not in \[1, 1e+06\] (see mcsda train --help)$" "$MCSDA" train --demonstrations demos.dat --log-every 0
 expect 2 "--search needs --log or --video" "$MCSDA" match --duration 5 --search --config "$CONFIG" --quiet
 [ ! -e none.mp4 ] || fail "a video was written for bad input"
 echo "render searches: all checks passed"

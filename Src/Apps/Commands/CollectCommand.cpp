@@ -6,29 +6,34 @@
  */
 
 #include "CommandLine.h"
+#include "CommonOptions.h"
+#include "Progress.h"
+#include "Results.h"
+#include "Scenarios.h"
 #include "Learning/Demonstrations/DemonstrationCollector.h"
 #include "Simulation/Match/MatchSeries.h"
 #include <chrono>
-#include <cstdio>
 #include <iostream>
+#include <memory>
 #include <mutex>
 
 namespace
 {
-  const char* const usage =
-    "Usage: mcsda collect [--matches N] [--seed S] [--learner SCENARIO] [--opponent SCENARIO]\n"
-    "                     [--duration S] [--out FILE] [--threads T] [--config DIR] [--oracle] [--quiet]\n\n"
-    "Plays N matches (seeds S, S+1, ...) of the learner team (first team, default scenario Default)\n"
-    "against the expert team (second team, default DirectAttack); the learner's robots watch the\n"
-    "expert's defender (OpponentDefenderObserver, with simulated perception noise) and every decision\n"
-    "period they recognise with confidence gives one demonstration. Writes the dataset (atomically) and\n"
-    "prints the recogniser's accuracy and confusion matrix against the simulator's ground truth, and its\n"
-    "coverage (demonstrations per period in which the expert was within a learner robot's obstacle range).\n"
-    "  --matches N   default 20          --seed S     default 1\n"
-    "  --duration S  playing time per match in seconds (default referee.cfg's, 1200)\n"
-    "  --out FILE    default demonstrations.dat\n"
-    "  --threads T   matches at once (default 2); the dataset does not depend on it\n"
-    "  --oracle      ground-truth perception (the recogniser's accuracy without noise)\n";
+  const char* const description =
+    "Plays N matches (seeds S, S+1, ...) of the learner team (team 1) against the expert team (team 2);\n"
+    "the learner's robots watch the expert's defender (OpponentDefenderObserver, with simulated\n"
+    "perception noise) and every decision period they recognise with confidence gives one\n"
+    "demonstration. Writes the dataset (atomically) and prints the recogniser's accuracy and\n"
+    "confusion matrix against the simulator's ground truth, and its coverage (demonstrations per\n"
+    "period in which the expert was within a learner robot's obstacle range).\n";
+
+  struct Options
+  {
+    MatchSetup setup;
+    std::string config, out = "demonstrations.dat", json;
+    int matches = 20, threads = 2;
+    bool quiet = false;
+  };
 
   struct Job
   {
@@ -36,119 +41,110 @@ namespace
     RecognitionScore score;
   };
 
-  int run(const std::vector<std::string>& arguments)
+  nlohmann::json confusionJson(const RecognitionScore& score)
   {
-    if(CommandLine::wantsHelp(arguments))
+    nlohmann::json rows = nlohmann::json::array();
+    for(const auto& row : score.confusion)
+      rows.push_back(row);
+    return rows;
+  }
+
+  void print(Results& results, const Options& options, std::size_t samples, const RecognitionScore& score, double seconds)
+  {
+    results.print("%s from %s of %s against %s, written to %s\n", Figures::count(static_cast<long long>(samples), "demonstration", "demonstrations").c_str(),
+      Figures::count(options.matches, "match", "matches").c_str(), options.setup.scenarios[0].c_str(), options.setup.scenarios[1].c_str(), options.out.c_str());
+    results.print("recogniser accuracy against ground truth: %.2f %% (%d of %d); %d of another robot than the expert\n", 100.0 * score.accuracy(), score.correct(), score.total(),
+      score.misidentified);
+    if(score.misidentified)
     {
-      std::cout << usage;
-      return 0;
+      results.print("  of these, the robot truly nearest to the start position: a learner robot %d", score.misidentifiedAs[0]);
+      for(std::size_t n = 1; n < score.misidentifiedAs.size(); ++n)
+        results.print(", expert #%zu %d", n, score.misidentifiedAs[n]);
+      results.print("\n");
     }
-    MatchSetup setup;
-    setup.scenarios = {"Default", "DirectAttack"};
-    long long matches = 20, seed = 1, threads = 2, duration = -1;
-    std::string out = "demonstrations.dat", config;
-    bool quiet = false;
-    for(std::size_t i = 0; i < arguments.size(); ++i)
+    results.print("coverage: %d demonstrations of %d periods of play with the expert within a learner robot's obstacle range (%.1f %%; %d periods of play)\n\n", score.total(),
+      score.periodsInRange, score.periodsInRange ? 100.0 * score.total() / score.periodsInRange : 0.0, score.periodsPlaying);
+    results.print("truth \\ recognised  %9s %9s %9s %9s %9s\n", "stand", "moveUp", "moveDown", "moveLeft", "moveRight");
+    for(int a = 0; a < DefenderAction::numOfActions; ++a)
     {
-      const std::string& option = arguments[i];
-      if(option == "--quiet")
-      {
-        quiet = true;
-        continue;
-      }
-      if(option == "--oracle")
-      {
-        setup.oracle = 1;
-        continue;
-      }
-      const std::string value = i + 1 < arguments.size() ? arguments[++i] : std::string();
-      long long n = 0;
-      if(option == "--matches" && CommandLine::parseInteger(value, n) && n >= 1)
-        matches = n;
-      else if(option == "--seed" && CommandLine::parseInteger(value, n) && n >= 0)
-        seed = n;
-      else if(option == "--threads" && CommandLine::parseInteger(value, n) && n >= 1 && n <= 64)
-        threads = n;
-      else if(option == "--duration" && CommandLine::parseInteger(value, n) && n > 0)
-        duration = n;
-      else if(option == "--learner" && !value.empty())
-        setup.scenarios[0] = value;
-      else if(option == "--opponent" && !value.empty())
-        setup.scenarios[1] = value;
-      else if(option == "--out" && !value.empty())
-        out = value;
-      else if(option == "--config" && !value.empty())
-        config = value;
-      else
-      {
-        std::cerr << "mcsda collect: bad option '" << option << (value.empty() ? "" : " " + value) << "' (see mcsda collect --help)\n";
-        return CommandLine::badInput;
-      }
+      results.print("%-18s", TypeRegistry::getEnumName(static_cast<DefenderAction::Action>(a)));
+      for(int b = 0; b < DefenderAction::numOfActions; ++b)
+        results.print(" %9d", score.confusion[a][b]);
+      results.print("\n");
     }
-    setup.configDirectory = CommandLine::configDirectory(config);
-    setup.scene = setup.configDirectory + "/Scenes/Game5vs5.ros2";
-    if(duration > 0)
-      setup.halfDuration = static_cast<int>(duration * 1000 / 2);
-    const std::string missing = CommandLine::missingScenario(setup.configDirectory, {setup.scenarios[0], setup.scenarios[1]});
-    if(!missing.empty())
+    results.text() << "\n"
+                   << Figures::seconds(seconds) << " wall on " << Figures::count(options.threads, "thread", "threads") << "\n";
+  }
+
+  int collect(const Options& options)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Job> jobs(static_cast<std::size_t>(options.matches));
+    int done = 0;
+    std::mutex mutex;
+    Progress progress(options.quiet);
+    MatchSeries::runInParallel(jobs.size(), options.threads, [&](std::size_t j) {
+      MatchSetup one = options.setup;
+      one.seed = options.setup.seed + j;
+      Match match(one);
+      DemonstrationCollector collector(match, 0);
+      while(match.step())
+        collector.afterStep(match);
+      jobs[j].samples = collector.samples();
+      jobs[j].score = collector.score();
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      progress.show(Figures::format("match %d of %d: %zu demonstrations", done, options.matches, jobs[j].samples.size()));
+    });
+    progress.finish();
+
+    std::vector<DefenderSample> samples;
+    RecognitionScore score;
+    for(const Job& job : jobs)
     {
-      std::cerr << "mcsda collect: no scenario '" << missing << "' in " << setup.configDirectory << "/Scenarios\n";
+      samples.insert(samples.end(), job.samples.begin(), job.samples.end());
+      score.add(job.score);
+    }
+    DefenderDataset::write(options.out, samples);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    Results results(options.json);
+    print(results, options, samples.size(), score, seconds);
+    results.write({{"demonstrations", samples.size()}, {"matches", options.matches}, {"seed", options.setup.seed}, {"scenarios", options.setup.scenarios}, {"dataset", options.out},
+      {"recognised", score.total()}, {"correct", score.correct()}, {"accuracy", score.accuracy()}, {"misidentified", score.misidentified},
+      {"misidentifiedAs", score.misidentifiedAs}, {"periodsPlaying", score.periodsPlaying}, {"periodsInRange", score.periodsInRange}, {"confusion", confusionJson(score)},
+      {"wallSeconds", seconds}});
+    return CommandLine::done;
+  }
+
+  int run(Options options)
+  {
+    options.setup.configDirectory = CommonOptions::configDirectory(options.config);
+    options.setup.scene = CommonOptions::sceneFile(options.setup.scene, options.setup.configDirectory);
+    const std::string unknown = Scenarios::unknown(options.setup.configDirectory, {options.setup.scenarios[0], options.setup.scenarios[1]});
+    if(!unknown.empty())
+    {
+      std::cerr << "mcsda collect: " << unknown << "\n";
       return CommandLine::badInput;
     }
-    return CommandLine::runLoading("mcsda collect", [&]() -> int {
-      const auto start = std::chrono::steady_clock::now();
-      std::vector<Job> jobs(static_cast<std::size_t>(matches));
-      int done = 0;
-      std::mutex mutex;
-      MatchSeries::runInParallel(jobs.size(), static_cast<int>(threads), [&](std::size_t j) {
-        MatchSetup one = setup;
-        one.seed = static_cast<std::uint64_t>(seed) + j;
-        Match match(one);
-        DemonstrationCollector collector(match, 0);
-        while(match.step())
-          collector.afterStep(match);
-        jobs[j].samples = collector.samples();
-        jobs[j].score = collector.score();
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        if(!quiet)
-          std::fprintf(stderr, "\rmatch %d of %lld: %zu demonstrations", done, matches, jobs[j].samples.size());
-      });
-      if(!quiet)
-        std::fprintf(stderr, "\n");
+    return CommandLine::runLoading("mcsda collect", [&] { return collect(options); });
+  }
 
-      std::vector<DefenderSample> samples;
-      RecognitionScore score;
-      for(const Job& job : jobs)
-      {
-        samples.insert(samples.end(), job.samples.begin(), job.samples.end());
-        score.add(job.score);
-      }
-      DefenderDataset::write(out, samples);
-      std::printf("%zu demonstrations from %lld matches of %s against %s, written to %s\n", samples.size(), matches, setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), out.c_str());
-      std::printf("recogniser accuracy against ground truth: %.2f %% (%d of %d); %d of another robot than the expert\n", 100.0 * score.accuracy(), score.correct(), score.total(),
-        score.misidentified);
-      if(score.misidentified)
-      {
-        std::printf("  of these, the robot truly nearest to the start position: a learner robot %d", score.misidentifiedAs[0]);
-        for(std::size_t n = 1; n < score.misidentifiedAs.size(); ++n)
-          std::printf(", expert #%zu %d", n, score.misidentifiedAs[n]);
-        std::printf("\n");
-      }
-      std::printf("coverage: %d demonstrations of %d periods of play with the expert within a learner robot's obstacle range (%.1f %%; %d periods of play)\n\n", score.total(),
-        score.periodsInRange, score.periodsInRange ? 100.0 * score.total() / score.periodsInRange : 0.0, score.periodsPlaying);
-      std::printf("truth \\ recognised  %9s %9s %9s %9s %9s\n", "stand", "moveUp", "moveDown", "moveLeft", "moveRight");
-      for(int a = 0; a < DefenderAction::numOfActions; ++a)
-      {
-        std::printf("%-18s", TypeRegistry::getEnumName(static_cast<DefenderAction::Action>(a)));
-        for(int b = 0; b < DefenderAction::numOfActions; ++b)
-          std::printf(" %9d", score.confusion[a][b]);
-        std::printf("\n");
-      }
-      std::printf("\n%.1f s wall on %lld threads\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), threads);
-      return 0;
-    });
+  CommandLine::Run declare(CLI::App& app)
+  {
+    auto options = std::make_shared<Options>();
+    options->setup.scenarios = {"Default", "DirectAttack"};
+    CommandLine::describe(app, description);
+    CommonOptions::addMatches(app, options->matches);
+    CommonOptions::addSeed(app, options->setup.seed);
+    CommonOptions::addMatchSetup(app, options->setup);
+    CommonOptions::addScene(app, options->setup.scene);
+    app.add_option("--out", options->out, "the dataset")->capture_default_str()->type_name("FILE");
+    CommonOptions::addJson(app, options->json);
+    CommonOptions::addThreads(app, options->threads);
+    CommonOptions::addConfig(app, options->config);
+    CommonOptions::addQuiet(app, options->quiet);
+    return [options](const std::vector<std::string>&) { return run(*options); };
   }
 }
 
-MCSDA_COMMAND(collect, "collect", "collect demonstrations of the opponent defender and score the recogniser", usage, run);
+MCSDA_COMMAND(collect, "collect", "collect demonstrations of the opponent defender and score the recogniser", declare);

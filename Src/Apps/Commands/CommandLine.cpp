@@ -1,16 +1,37 @@
 /**
  * @file Apps/Commands/CommandLine.cpp
  *
- * The command registry and shared helpers.
+ * The command registry, the parsing of the command line and the exit codes.
  */
 
 #include "CommandLine.h"
+#include "Learning/Dataset/DefenderDataset.h"
+#include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Scene/SceneError.h"
 #include "Tools/Module/ModuleManager.h"
 #include "Tools/Streams/SimpleMap.h"
-#include <filesystem>
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
-#include <sys/stat.h>
+#include <map>
+
+namespace
+{
+  const char* const exitCodes = "Exit codes: 0 done, 1 failed, 2 bad usage or bad input (with file:line or byte-offset messages),\n"
+                                "130 interrupted (Ctrl-C).\n";
+
+  /** "mcsda match", "mcsda log info": the commands parsed so far. */
+  std::string commandPath(const CLI::App& app)
+  {
+    std::string path = app.get_name();
+    for(const CLI::App* current = &app; !current->get_subcommands().empty();)
+    {
+      current = current->get_subcommands().front();
+      path += " " + current->get_name();
+    }
+    return path;
+  }
+}
 
 std::vector<const CommandLine::Command*>& CommandLine::commands()
 {
@@ -26,47 +47,84 @@ const CommandLine::Command* CommandLine::find(const std::string& name)
   return nullptr;
 }
 
-std::string CommandLine::configDirectory(const std::string& given)
+void CommandLine::describe(CLI::App& app, const std::string& text)
 {
-  if(!given.empty())
-    return given;
-  struct stat info;
-  if(stat("Config/settings.cfg", &info) == 0)
-    return "Config";
-  return std::string(MCSDA_SOURCE_DIR) + "/Config";
+  app.footer(text + "\n" + exitCodes);
 }
 
-bool CommandLine::wantsHelp(const std::vector<std::string>& arguments)
+std::string CommandLine::version()
 {
-  for(const std::string& argument : arguments)
-    if(argument == "-h" || argument == "--help")
-      return true;
-  return false;
+  return "mcsda " MCSDA_VERSION;
 }
 
-bool CommandLine::parseInteger(const std::string& text, long long& value)
+int CommandLine::execute(const std::vector<std::string>& arguments)
 {
+  CLI::App app("mcsda: Monte Carlo Search with Data Aggregation for B-Human 2021-style SPL code\n"
+               "(mcsda COMMAND --help for a command's options)",
+    "mcsda");
+  app.set_version_flag("--version", version());
+  app.footer(exitCodes);
+  app.require_subcommand(1);
+  app.allow_extras(); // and reported below, in the order given
+  std::map<const CLI::App*, Run> runs;
+  for(const Command* command : commands())
+  {
+    CLI::App* subcommand = app.add_subcommand(command->name, command->summary);
+    runs[subcommand] = command->declare(*subcommand);
+  }
+  if(arguments.empty())
+  {
+    std::cerr << app.help();
+    return badInput;
+  }
+  if(arguments.front().rfind("-", 0) != 0 && !find(arguments.front()))
+  {
+    std::cerr << "mcsda: unknown command '" << arguments.front() << "' (mcsda --help lists the commands)\n";
+    return badInput;
+  }
+  std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
   try
   {
-    std::size_t used = 0;
-    value = std::stoll(text, &used);
-    return used == text.size();
+    app.parse(reversed);
   }
-  catch(const std::exception&)
+  catch(const CLI::CallForHelp&)
   {
-    return false;
+    std::cout << app.help();
+    return done;
+  }
+  catch(const CLI::CallForVersion& version)
+  {
+    std::cout << version.what() << "\n";
+    return done;
+  }
+  catch(const CLI::ParseError& error)
+  {
+    const std::string path = commandPath(app);
+    std::cerr << path << ": " << error.what() << " (see " << path << " --help)\n";
+    return badInput;
+  }
+  const std::string path = commandPath(app);
+  for(const CLI::App* parsed = &app; parsed; parsed = parsed->get_subcommands().empty() ? nullptr : parsed->get_subcommands().front())
+    if(!parsed->remaining().empty())
+    {
+      const std::vector<std::string> extras = parsed->remaining();
+      const auto option = std::find_if(extras.begin(), extras.end(), [](const std::string& extra) { return extra.rfind("-", 0) == 0; });
+      std::cerr << path << ": " << (option != extras.end() ? "unknown option " + *option : "unexpected argument " + extras.front()) << " (see " << path << " --help)\n";
+      return badInput;
+    }
+  const CLI::App* selected = app.get_subcommands().front();
+  try
+  {
+    return runs.at(selected)(std::vector<std::string>(arguments.begin() + 1, arguments.end()));
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << path << ": " << e.what() << "\n";
+    return failed;
   }
 }
 
-std::string CommandLine::missingScenario(const std::string& configDirectory, const std::vector<std::string>& scenarios)
-{
-  for(const std::string& scenario : scenarios)
-    if(!std::filesystem::is_directory(configDirectory + "/Scenarios/" + scenario))
-      return scenario;
-  return "";
-}
-
-int CommandLine::runLoading(const char* command, const std::function<int()>& job)
+int CommandLine::runLoading(const std::string& command, const std::function<int()>& job)
 {
   try
   {
@@ -84,21 +142,18 @@ int CommandLine::runLoading(const char* command, const std::function<int()>& job
   {
     std::cerr << error.what() << "\n";
   }
+  catch(const DatasetError& error)
+  {
+    std::cerr << error.what() << "\n";
+  }
+  catch(const MatchLogError& error)
+  {
+    std::cerr << error.what() << "\n";
+  }
   catch(const std::runtime_error& error)
   {
     std::cerr << command << ": " << error.what() << "\n";
-    return 1;
+    return failed;
   }
   return badInput;
-}
-
-bool CommandLine::parseSize(const std::string& text, int& width, int& height)
-{
-  const std::size_t x = text.find('x');
-  long long w = 0, h = 0;
-  if(x == std::string::npos || !parseInteger(text.substr(0, x), w) || !parseInteger(text.substr(x + 1), h) || w < 16 || h < 16 || w > 8192 || h > 8192)
-    return false;
-  width = static_cast<int>(w);
-  height = static_cast<int>(h);
-  return true;
 }

@@ -1,8 +1,9 @@
 /**
  * @file Apps/Commands/CommandLine.h
  *
- * The sub-commands of the mcsda command line. Each command registers itself with
- * MCSDA_COMMAND in its own .cpp file; Main.cpp dispatches by name.
+ * The sub-commands of the mcsda command line, parsed with CLI11. Each command registers itself
+ * with MCSDA_COMMAND in its own .cpp file: it declares its options on its CLI::App and returns
+ * the function that runs it once they are parsed.
  */
 
 #pragma once
@@ -11,17 +12,27 @@
 #include <string>
 #include <vector>
 
+namespace CLI
+{
+  class App;
+}
+
 namespace CommandLine
 {
-  /** A command gets its arguments (without its name) and returns the process exit code. */
-  using Run = int (*)(const std::vector<std::string>& arguments);
+  /** The exit codes of every command (stated in --help and Docs/CommandLine.md). */
+  constexpr int done = 0;
+  constexpr int failed = 1; /**< Running failed (a file could not be written, ...). */
+  constexpr int badInput = 2; /**< Bad usage (an unknown option, a value out of range) or bad input files. */
+  constexpr int interrupted = 130; /**< Ctrl-C. */
+
+  /** Runs the command after its options were parsed, given its arguments as typed (to record them); returns the exit code. */
+  using Run = std::function<int(const std::vector<std::string>& arguments)>;
 
   struct Command
   {
     const char* name;
     const char* summary; /**< One line for the overview. */
-    const char* usage; /**< The --help text. */
-    Run run;
+    Run (*declare)(CLI::App& app); /**< Declares the options and the description on the command's app. */
   };
 
   /** All registered commands, in registration order. */
@@ -35,32 +46,27 @@ namespace CommandLine
     Registration(const Command& command) { commands().push_back(&command); }
   };
 
-  /** Exit code for bad input (malformed files, unknown options). */
-  constexpr int badInput = 2;
+  /**
+   * Parses the arguments (after "mcsda": the command's name first) and runs the command. --help
+   * and --version print and give 0, a usage error is one line on stderr naming the option and
+   * gives badInput.
+   */
+  int execute(const std::vector<std::string>& arguments);
 
-  /** The configuration folder: the given one, else ./Config, else the source tree's Config. */
-  std::string configDirectory(const std::string& given);
+  /** Sets a command's --help text after its options: what it does, then the exit codes. */
+  void describe(CLI::App& app, const std::string& text);
 
-  /** Whether arguments contain -h or --help. */
-  bool wantsHelp(const std::vector<std::string>& arguments);
-
-  /** Parses a whole text as an integer. */
-  bool parseInteger(const std::string& text, long long& value);
-
-  /** Parses an image size "WxH" (16 to 8192 each). */
-  bool parseSize(const std::string& text, int& width, int& height);
-
-  /** The first of the scenarios that has no folder Scenarios/<name> in configDirectory, or "" if all exist. */
-  std::string missingScenario(const std::string& configDirectory, const std::vector<std::string>& scenarios);
+  /** "mcsda 0.1". */
+  std::string version();
 
   /**
-   * Runs a job that loads scenes and configurations: a SceneError, ConfigError or
-   * ModuleGraphError is printed as it is and gives badInput, another std::runtime_error is
-   * printed after "command: " and gives 1.
+   * Runs a job that loads scenes and configurations: a SceneError, ConfigError, ModuleGraphError,
+   * DatasetError or MatchLogError is printed as it is and gives badInput, another
+   * std::runtime_error is printed after "mcsda COMMAND: " and gives failed.
    */
-  int runLoading(const char* command, const std::function<int()>& job);
+  int runLoading(const std::string& command, const std::function<int()>& job);
 }
 
-#define MCSDA_COMMAND(variable, name, summary, usage, run) \
-  static const CommandLine::Command variable##Command = {name, summary, usage, run}; \
+#define MCSDA_COMMAND(variable, name, summary, declare) \
+  static const CommandLine::Command variable##Command = {name, summary, declare}; \
   static CommandLine::Registration variable##Registration(variable##Command)

@@ -6,55 +6,68 @@
  */
 
 #include "CommandLine.h"
+#include "CommonOptions.h"
+#include "Results.h"
 #include "Learning/Classifiers/Classifier.h"
 #include "Learning/Classifiers/CrossValidation.h"
 #include "Learning/Policy/PolicyFile.h"
+#include "Learning/Policy/PolicyJson.h"
 #include "Learning/Policy/PolicyStatistics.h"
 #include <opencv2/core.hpp>
 #include <chrono>
-#include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace
 {
-  const char* const usage =
-    "Usage: mcsda learn DATASET [--classifier tree|forest|knn|mlp] [--compare] [--folds K]\n"
-    "                   [--out FILE] [--seed S] [--trees N] [--depth D] [--min-samples M]\n\n"
-    "Trains a classifier (OpenCV ml) on a dataset (mcsda collect) and writes it as a policy file\n"
-    "that the plugin's DefenderPolicyProvider reads (tree and forest only); prints its accuracy on the\n"
+  const char* const description =
+    "Trains a classifier (OpenCV ml) on a dataset (mcsda collect) and writes it as a policy file that\n"
+    "the plugin's DefenderPolicyProvider reads (tree and forest only); prints its accuracy on the\n"
     "dataset and how often the exported policy decides as OpenCV does. With --compare, prints the\n"
     "stratified K-fold cross-validation accuracy of all four kinds instead and writes nothing.\n"
-    "  --classifier  default tree (see Docs/MCSDA.md, Classifiers)\n"
-    "  --folds K     default 10          --seed S     default 1\n"
-    "  --out FILE    default mcsdaImitation.cfg (point defenderPolicyProvider.cfg's policyFile at it)\n"
-    "  --trees N, --depth D, --min-samples M   forest size, maximum depth, smallest node to split\n";
+    "Docs/MCSDA.md, Classifiers, compares the kinds.\n";
 
-  int badOption(const std::string& option, const std::string& value)
+  struct Options
   {
-    std::cerr << "mcsda learn: bad option '" << option << (value.empty() ? "" : " " + value) << "' (see mcsda learn --help)\n";
-    return CommandLine::badInput;
+    PolicyLearnerSettings settings;
+    std::string dataset, out = "mcsdaImitation.cfg", json, classifier = "tree";
+    bool compare = false;
+    int folds = 10;
+  };
+
+  double secondsSince(std::chrono::steady_clock::time_point start)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  int compare(const std::vector<DefenderSample>& samples, int folds, const PolicyLearnerSettings& settings)
+  int compare(const std::vector<DefenderSample>& samples, const Options& options)
   {
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<ClassifierScore> scores = compareClassifiers(samples, folds, settings.seed, settings);
-    std::printf("%d-fold stratified cross-validation on %zu samples (seed %llu)\n", folds, samples.size(), static_cast<unsigned long long>(settings.seed));
-    std::printf("%-8s %10s %9s %14s\n", "kind", "accuracy", "std", "train (ms)");
+    const std::vector<ClassifierScore> scores = compareClassifiers(samples, options.folds, options.settings.seed, options.settings);
+    Results out(options.json);
+    out.print("%d-fold stratified cross-validation on %s (seed %llu)\n", options.folds, Figures::count(static_cast<long long>(samples.size()), "sample", "samples").c_str(),
+      static_cast<unsigned long long>(options.settings.seed));
+    out.print("%-8s %10s %9s %14s\n", "kind", "accuracy", "std", "train (ms)");
+    nlohmann::json kinds = nlohmann::json::array();
     for(const ClassifierScore& score : scores)
-      std::printf("%-8s %9.2f %% %7.2f %% %14.1f\n", classifierName(score.kind).c_str(), 100. * score.meanAccuracy, 100. * score.stdAccuracy, 1000. * score.trainSeconds);
-    std::printf("%.1f s wall\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    return 0;
+    {
+      out.print("%-8s %9.2f %% %7.2f %% %14.1f\n", classifierName(score.kind).c_str(), 100. * score.meanAccuracy, 100. * score.stdAccuracy, 1000. * score.trainSeconds);
+      kinds.push_back({{"kind", classifierName(score.kind)}, {"meanAccuracy", score.meanAccuracy}, {"stdAccuracy", score.stdAccuracy}, {"trainSeconds", score.trainSeconds}});
+    }
+    const double seconds = secondsSince(start);
+    out.text() << Figures::seconds(seconds) << " wall\n";
+    out.write({{"dataset", options.dataset}, {"samples", samples.size()}, {"folds", options.folds}, {"seed", options.settings.seed}, {"classifiers", kinds}, {"wallSeconds", seconds}});
+    return CommandLine::done;
   }
 
-  int learn(const std::vector<DefenderSample>& samples, const std::string& dataset, const std::string& out, const PolicyLearnerSettings& settings)
+  int learn(const std::vector<DefenderSample>& samples, const Options& options)
   {
     const auto start = std::chrono::steady_clock::now();
-    const Classifier classifier(samples, settings);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Classifier classifier(samples, options.settings);
+    const double seconds = secondsSince(start);
     DefenderPolicy policy = classifier.exportPolicy();
-    nameLearnedPolicy(policy, samples, settings);
-    policy.name += " of " + dataset;
+    nameLearnedPolicy(policy, samples, options.settings);
+    policy.name += " of " + options.dataset;
 
     const std::vector<DefenderAction::Action> predicted = classifier.predict(samples);
     std::size_t agree = 0;
@@ -62,89 +75,57 @@ namespace
       agree += policy.decide(samples[i].features) == predicted[i];
     const PolicyScore score = scorePolicy(policy, samples);
     const PolicyStructure structure = policyStructure(policy);
-    PolicyFile::write(out, policy);
-    std::printf("%s: %d trees, %d nodes, max depth %d, trained in %.1f ms, written to %s\n", policy.name.c_str(), structure.trees, structure.nodes, structure.maxDepth, 1000. * seconds,
-      out.c_str());
-    std::printf("training accuracy: %.2f %% (%d of %d)\n", 100. * score.accuracy(), score.correct, score.total);
-    std::printf("exported policy agrees with OpenCV on %.2f %% (%zu of %zu)\n", 100. * agree / samples.size(), agree, samples.size());
-    return 0;
+    PolicyFile::write(options.out, policy);
+    Results out(options.json);
+    out.print("%s: %s, %s, max depth %d, trained in %.1f ms, written to %s\n", policy.name.c_str(), Figures::count(structure.trees, "tree", "trees").c_str(),
+      Figures::count(structure.nodes, "node", "nodes").c_str(), structure.maxDepth, 1000. * seconds, options.out.c_str());
+    out.print("training accuracy: %.2f %% (%d of %d)\n", 100. * score.accuracy(), score.correct, score.total);
+    out.print("exported policy agrees with OpenCV on %.2f %% (%zu of %zu)\n", 100. * agree / samples.size(), agree, samples.size());
+    out.write({{"dataset", options.dataset}, {"samples", samples.size()}, {"classifier", classifierName(options.settings.kind)}, {"policy", policy.name}, {"file", options.out},
+      {"structure", PolicyJson::structure(structure)}, {"training", PolicyJson::score(score)}, {"agreement", static_cast<double>(agree) / samples.size()},
+      {"trainSeconds", seconds}});
+    return CommandLine::done;
   }
 
-  int run(const std::vector<std::string>& arguments)
+  int run(Options options)
   {
-    if(CommandLine::wantsHelp(arguments))
+    options.settings.kind = classifierKind(options.classifier);
+    if(!options.compare && !isExportable(options.settings.kind))
     {
-      std::cout << usage;
-      return 0;
+      std::cerr << "mcsda learn: --classifier: a " << options.classifier << " classifier cannot be exported to a policy; use tree or forest, or --compare\n";
+      return CommandLine::badInput;
     }
-    PolicyLearnerSettings settings;
-    std::string dataset, out = "mcsdaImitation.cfg";
-    bool comparing = false;
-    long long folds = 10;
-    for(std::size_t i = 0; i < arguments.size(); ++i)
-    {
-      const std::string& option = arguments[i];
-      if(option == "--compare")
+    return CommandLine::runLoading("mcsda learn", [&] {
+      const std::vector<DefenderSample> samples = DefenderDataset::read(options.dataset);
+      if(samples.size() < (options.compare ? static_cast<std::size_t>(options.folds) : 1u))
       {
-        comparing = true;
-        continue;
+        std::cerr << "mcsda learn: " << options.dataset << " has " << Figures::count(static_cast<long long>(samples.size()), "sample", "samples") << ", too few to "
+                  << (options.compare ? "cross-validate" : "learn from") << "\n";
+        return CommandLine::badInput;
       }
-      if(option.rfind("--", 0) != 0)
-      {
-        if(!dataset.empty())
-          return badOption(option, "");
-        dataset = option;
-        continue;
-      }
-      const std::string value = i + 1 < arguments.size() ? arguments[++i] : std::string();
-      long long n = 0;
-      if(option == "--classifier" && (value == "tree" || value == "forest" || value == "knn" || value == "mlp"))
-        settings.kind = classifierKind(value);
-      else if(option == "--folds" && CommandLine::parseInteger(value, n) && n >= 2 && n <= 100)
-        folds = n;
-      else if(option == "--seed" && CommandLine::parseInteger(value, n) && n >= 0)
-        settings.seed = static_cast<std::uint64_t>(n);
-      else if(option == "--trees" && CommandLine::parseInteger(value, n) && n >= 1 && n <= 1000)
-        settings.trees = static_cast<int>(n);
-      else if(option == "--depth" && CommandLine::parseInteger(value, n) && n >= 1 && n <= 30)
-        settings.maxDepth = static_cast<int>(n);
-      else if(option == "--min-samples" && CommandLine::parseInteger(value, n) && n >= 1)
-        settings.minSampleCount = static_cast<int>(n);
-      else if(option == "--out" && !value.empty())
-        out = value;
-      else
-        return badOption(option, value);
-    }
-    if(dataset.empty())
-    {
-      std::cerr << "mcsda learn: no dataset given (see mcsda learn --help)\n";
-      return CommandLine::badInput;
-    }
-    if(!comparing && !isExportable(settings.kind))
-    {
-      std::cerr << "mcsda learn: a " << classifierName(settings.kind) << " classifier cannot be exported to a policy; use tree or forest, or --compare\n";
-      return CommandLine::badInput;
-    }
-    std::vector<DefenderSample> samples;
-    try
-    {
-      samples = DefenderDataset::read(dataset);
-    }
-    catch(const DatasetError& error)
-    {
-      std::cerr << "mcsda learn: " << error.what() << "\n";
-      return CommandLine::badInput;
-    }
-    if(samples.size() < (comparing ? static_cast<std::size_t>(folds) : 1u))
-    {
-      std::cerr << "mcsda learn: " << dataset << " has " << samples.size() << " samples, too few to " << (comparing ? "cross-validate" : "learn from") << "\n";
-      return CommandLine::badInput;
-    }
-    // One core: the training times are those the trainer's budget is stated in, and OpenCV's
-    // thread pool only waits for the CPU on a busy machine.
-    cv::setNumThreads(1);
-    return CommandLine::runLoading("mcsda learn", [&] { return comparing ? compare(samples, static_cast<int>(folds), settings) : learn(samples, dataset, out, settings); });
+      // One core: the training times are those the trainer's budget is stated in, and OpenCV's
+      // thread pool only waits for the CPU on a busy machine.
+      cv::setNumThreads(1);
+      return options.compare ? compare(samples, options) : learn(samples, options);
+    });
+  }
+
+  CommandLine::Run declare(CLI::App& app)
+  {
+    auto options = std::make_shared<Options>();
+    CommandLine::describe(app, description);
+    app.add_option("DATASET", options->dataset, "the dataset (mcsda collect, or a trainer's dataset.dat)")->required();
+    app.add_option("--classifier", options->classifier, "the kind of classifier")->check(CLI::IsMember({"tree", "forest", "knn", "mlp"}))->capture_default_str()->type_name("KIND");
+    app.add_flag("--compare", options->compare, "cross-validate all four kinds instead, write nothing");
+    app.add_option("--folds", options->folds, "folds of the cross-validation")->check(CommonOptions::range(2, 100))->capture_default_str()->type_name("K");
+    app.add_option("--out", options->out, "the policy file (point defenderPolicyProvider.cfg's policyFile at it)")->capture_default_str()->type_name("FILE");
+    CommonOptions::addSeed(app, options->settings.seed);
+    app.add_option("--trees", options->settings.trees, "forest size")->check(CommonOptions::range(1, 1000))->capture_default_str()->type_name("N");
+    app.add_option("--depth", options->settings.maxDepth, "maximum depth")->check(CommonOptions::range(1, 30))->capture_default_str()->type_name("D");
+    app.add_option("--min-samples", options->settings.minSampleCount, "smallest node to split")->check(CommonOptions::range(1))->capture_default_str()->type_name("M");
+    CommonOptions::addJson(app, options->json);
+    return [options](const std::vector<std::string>&) { return run(*options); };
   }
 }
 
-MCSDA_COMMAND(learn, "learn", "train a classifier on a dataset and write the policy, or compare classifiers", usage, run);
+MCSDA_COMMAND(learn, "learn", "train a classifier on a dataset and write the policy, or compare classifiers", declare);

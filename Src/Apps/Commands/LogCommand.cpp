@@ -6,106 +6,145 @@
  */
 
 #include "CommandLine.h"
+#include "CommonOptions.h"
+#include "Results.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Match/SearchSummary.h"
 #include "Simulation/World/SimEvent.h"
 #include <algorithm>
-#include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace
 {
-  const char* const usage =
-    "Usage: mcsda log info FILE\n\n"
-    "Reads a match log (Docs/MatchLog.md) and prints its summary: format version, seed, scene,\n"
-    "robots and scenarios per team, frames, duration (match time, h:mm:ss), final score and the\n"
-    "number of events of each type. Exit 0 if the log is complete and intact; otherwise\n"
-    "'FILE: byte OFFSET: message' (not a match log, unsupported version, truncated, checksum\n"
-    "mismatch, malformed record) on stderr and exit 2.\n";
+  const char* const description =
+    "info reads a match log (Docs/MatchLog.md) and prints its summary: format version, seed, scene,\n"
+    "robots and scenarios per team, frames, duration (match time, h:mm:ss), final score and the number\n"
+    "of events of each type. Exit 0 if the log is complete and intact; otherwise 'FILE: byte OFFSET:\n"
+    "message' (not a match log, unsupported version, truncated, checksum mismatch, malformed record) on\n"
+    "stderr and exit 2.\n";
 
   /** The event types with their names in the summary, in SimEvent::Type order. */
   const char* const eventNames[] = {"touches", "kicks", "goals", "outs", "game state changes", "penalties", "unpenalized", "falls", "placements"};
   constexpr std::size_t eventTypes = sizeof(eventNames) / sizeof(*eventNames);
   static_assert(SimEvent::placement + 1 == eventTypes, "an event type without a name");
 
+  struct Options
+  {
+    std::string file, json;
+  };
+
+  /** What the log holds beyond its header and end: the events by type and the searches. */
+  struct Contents
+  {
+    std::size_t counts[eventTypes] = {};
+    std::size_t otherEvents = 0;
+    SearchSummary searches;
+  };
+
   std::string duration(std::uint32_t milliseconds)
   {
     const std::uint32_t seconds = milliseconds / 1000;
-    char text[32];
-    std::snprintf(text, sizeof(text), "%u:%02u:%02u", seconds / 3600, seconds / 60 % 60, seconds % 60);
-    return text;
+    return Figures::format("%u:%02u:%02u", seconds / 3600, seconds / 60 % 60, seconds % 60);
   }
 
-  void printTeams(const MatchLogHeader& header)
+  /** The scenarios of a team's robots, each once, in order of appearance. */
+  std::vector<std::string> scenariosOf(const MatchLogHeader& header, int team)
+  {
+    std::vector<std::string> names;
+    for(const MatchLogRobot& robot : header.robots)
+      if(robot.team == team && std::find(names.begin(), names.end(), robot.scenario) == names.end())
+        names.push_back(robot.scenario);
+    return names;
+  }
+
+  void printTeams(std::ostream& out, const MatchLogHeader& header)
   {
     int robots[2] = {0, 0};
-    std::vector<std::string> scenarios[2];
     for(const MatchLogRobot& robot : header.robots)
-    {
       ++robots[robot.team];
-      std::vector<std::string>& names = scenarios[robot.team];
-      if(std::find(names.begin(), names.end(), robot.scenario) == names.end())
-        names.push_back(robot.scenario);
-    }
-    std::cout << "robots: " << robots[0] << " + " << robots[1] << "\n";
+    out << "robots: " << robots[0] << " + " << robots[1] << "\n";
     for(int team = 0; team < 2; ++team)
     {
-      std::cout << "team " << team + 1 << " (team number " << header.teamNumbers[team] << "): " << robots[team] << " robots, scenarios ";
-      for(std::size_t i = 0; i < scenarios[team].size(); ++i)
-        std::cout << (i ? ", " : "") << scenarios[team][i];
-      std::cout << (scenarios[team].empty() ? "-\n" : "\n");
+      const std::vector<std::string> scenarios = scenariosOf(header, team);
+      out << "team " << team + 1 << " (team number " << header.teamNumbers[team] << "): " << Figures::count(robots[team], "robot", "robots") << ", "
+          << (scenarios.size() == 1 ? "scenario " : "scenarios ");
+      for(std::size_t i = 0; i < scenarios.size(); ++i)
+        out << (i ? ", " : "") << scenarios[i];
+      out << (scenarios.empty() ? "-\n" : "\n");
     }
     for(const MatchLogRobot& robot : header.robots)
-      std::cout << "  " << robot.name << ": team " << robot.team + 1 << " player " << static_cast<int>(robot.number) << ", colour "
-                << (robot.teamColor.empty() ? "-" : robot.teamColor) << ", scenario " << robot.scenario << "\n";
+      out << "  " << robot.name << ": team " << robot.team + 1 << " player " << static_cast<int>(robot.number) << ", colour " << (robot.teamColor.empty() ? "-" : robot.teamColor)
+          << ", scenario " << robot.scenario << "\n";
   }
 
-  int run(const std::vector<std::string>& arguments)
+  void print(Results& results, const std::string& file, const MatchLogReader& reader, const Contents& contents)
   {
-    if(arguments.size() != 2 || arguments[0] != "info")
+    const MatchLogHeader& header = reader.header();
+    const MatchLogEnd& end = reader.end();
+    std::ostream& out = results.text();
+    out << file << ": match log, format version " << MatchLogFormat::version << ", " << reader.fileSize() << " bytes\n"
+        << "seed: " << header.seed << "\n"
+        << "scene: " << header.scene << "\n"
+        << "config: " << header.configDirectory << "\n"
+        << "created: " << header.created << "\n"
+        << "step " << header.stepDuration << " ms, behaviour " << header.behaviorRate << " Hz, half " << duration(header.halfDuration) << "\n";
+    printTeams(out, header);
+    out << "frames: " << end.frames << "\n"
+        << "duration: " << duration(end.time) << " (match time)\n"
+        << "final score: " << static_cast<int>(end.score[0]) << ":" << static_cast<int>(end.score[1]) << "\n"
+        << "events: " << end.events << "\n";
+    for(std::size_t i = 0; i < eventTypes; ++i)
+      out << "  " << eventNames[i] << ": " << contents.counts[i] << "\n";
+    if(contents.otherEvents)
+      out << "  other: " << contents.otherEvents << "\n";
+    const SearchSummary& searches = contents.searches;
+    if(searches.decisions)
     {
-      std::cerr << usage;
-      return CommandLine::badInput;
+      results.print("MCSDA searches: %s at %.2f s to %.2f s (match time), %s\n", Figures::count(static_cast<long long>(searches.decisions), "decision", "decisions").c_str(),
+        searches.first / 1000.0, searches.last / 1000.0, Figures::count(static_cast<long long>(searches.rollouts), "rollout", "rollouts").c_str());
+      results.print("  the policy chose the best action: %zu (%.1f %%); mean V(s,a*) - V(s,policy): %.4f\n", searches.followed, 100.0 * searches.followedShare(), searches.meanLoss());
     }
+    if(reader.skippedRecords())
+      out << "skipped records of later format additions: " << reader.skippedRecords() << "\n";
+  }
+
+  nlohmann::json json(const std::string& file, const MatchLogReader& reader, const Contents& contents)
+  {
+    const MatchLogHeader& header = reader.header();
+    const MatchLogEnd& end = reader.end();
+    nlohmann::json robots = nlohmann::json::array();
+    for(const MatchLogRobot& robot : header.robots)
+      robots.push_back({{"name", robot.name}, {"team", robot.team + 1}, {"number", robot.number}, {"teamColor", robot.teamColor}, {"scenario", robot.scenario}});
+    nlohmann::json events = nlohmann::json::object();
+    for(std::size_t i = 0; i < eventTypes; ++i)
+      events[eventNames[i]] = contents.counts[i];
+    events["other"] = contents.otherEvents;
+    const SearchSummary& searches = contents.searches;
+    return {{"file", file}, {"version", MatchLogFormat::version}, {"bytes", reader.fileSize()}, {"seed", header.seed}, {"scene", header.scene},
+      {"configDirectory", header.configDirectory}, {"created", header.created}, {"stepDuration", header.stepDuration}, {"behaviorRate", header.behaviorRate},
+      {"halfDuration", header.halfDuration}, {"teamNumbers", {header.teamNumbers[0], header.teamNumbers[1]}}, {"robots", robots}, {"frames", end.frames}, {"time", end.time},
+      {"score", {end.score[0], end.score[1]}}, {"events", events},
+      {"searches", {{"decisions", searches.decisions}, {"followed", searches.followed}, {"rollouts", searches.rollouts}, {"meanLoss", searches.meanLoss()}}},
+      {"skippedRecords", reader.skippedRecords()}};
+  }
+
+  int info(const Options& options)
+  {
     try
     {
-      MatchLogReader reader(arguments[1]);
-      std::size_t counts[eventTypes] = {};
-      std::size_t otherEvents = 0;
-      SearchSummary searches;
+      MatchLogReader reader(options.file);
+      Contents contents;
       for(MatchLogFormat::RecordType type = reader.next(); type != MatchLogFormat::endRecord; type = reader.next())
         if(type == MatchLogFormat::eventRecord)
-          ++(reader.event().type < eventTypes ? counts[reader.event().type] : otherEvents);
+          ++(reader.event().type < eventTypes ? contents.counts[reader.event().type] : contents.otherEvents);
         else if(type == MatchLogFormat::searchRecord)
-          searches.add(reader.search());
-      const MatchLogHeader& header = reader.header();
-      const MatchLogEnd& end = reader.end();
-      std::cout << arguments[1] << ": match log, format version " << MatchLogFormat::version << ", " << reader.fileSize() << " bytes\n"
-                << "seed: " << header.seed << "\n"
-                << "scene: " << header.scene << "\n"
-                << "config: " << header.configDirectory << "\n"
-                << "created: " << header.created << "\n"
-                << "step " << header.stepDuration << " ms, behaviour " << header.behaviorRate << " Hz, half " << duration(header.halfDuration) << "\n";
-      printTeams(header);
-      std::cout << "frames: " << end.frames << "\n"
-                << "duration: " << duration(end.time) << " (match time)\n"
-                << "final score: " << static_cast<int>(end.score[0]) << ":" << static_cast<int>(end.score[1]) << "\n"
-                << "events: " << end.events << "\n";
-      for(std::size_t i = 0; i < eventTypes; ++i)
-        std::cout << "  " << eventNames[i] << ": " << counts[i] << "\n";
-      if(otherEvents)
-        std::cout << "  other: " << otherEvents << "\n";
-      if(searches.decisions)
-      {
-        std::printf("MCSDA searches: %zu decisions at %.2f s to %.2f s (match time), %zu rollouts\n", searches.decisions, searches.first / 1000.0, searches.last / 1000.0,
-          searches.rollouts);
-        std::printf("  the policy chose the best action: %zu (%.1f %%); mean V(s,a*) - V(s,policy): %.4f\n", searches.followed, 100.0 * searches.followedShare(),
-          searches.meanLoss());
-      }
-      if(reader.skippedRecords())
-        std::cout << "skipped records of later format additions: " << reader.skippedRecords() << "\n";
-      return 0;
+          contents.searches.add(reader.search());
+      Results results(options.json);
+      print(results, options.file, reader, contents);
+      results.write(json(options.file, reader, contents));
+      return CommandLine::done;
     }
     catch(const MatchLogError& error)
     {
@@ -113,6 +152,17 @@ namespace
       return CommandLine::badInput;
     }
   }
+
+  CommandLine::Run declare(CLI::App& app)
+  {
+    auto options = std::make_shared<Options>();
+    CommandLine::describe(app, description);
+    app.require_subcommand(1);
+    CLI::App* infoCommand = app.add_subcommand("info", "print the summary of a match log");
+    infoCommand->add_option("FILE", options->file, "the match log")->required();
+    CommonOptions::addJson(*infoCommand, options->json);
+    return [options](const std::vector<std::string>&) { return info(*options); };
+  }
 }
 
-MCSDA_COMMAND(log, "log", "print the summary of a match log (log info)", usage, run);
+MCSDA_COMMAND(log, "log", "print the summary of a match log (log info)", declare);

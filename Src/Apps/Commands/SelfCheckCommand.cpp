@@ -6,6 +6,7 @@
  */
 
 #include "CommandLine.h"
+#include "CommonOptions.h"
 #include "Representations/BehaviorControl/ActivationGraph.h"
 #include "Representations/Communication/GameInfo.h"
 #include "Representations/Communication/RobotInfo.h"
@@ -20,17 +21,17 @@
 #include "Tools/Framework/RobotProcess.h"
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 
 namespace
 {
-  const char* const usage =
-    "Usage: mcsda selfcheck [--config DIR]\n\n"
-    "Checks the framework on the shipped configuration: reads Config/settings.cfg, builds the\n"
-    "module graph of the configured scenario (threads.cfg on the search path), creates every card\n"
-    "and skill, plays frames and prints the graph, the cards played and the motion\n"
-    "requested (INITIAL, READY, PLAYING without and with the ball in sight). Exit code 0 if everything works, 2 with file:line messages if not.\n\n"
-    "  --config DIR   configuration folder (default: ./Config, else the source tree's Config)\n";
+  const char* const description =
+    "Checks the framework on the shipped configuration: reads CONFIG/settings.cfg, builds the module\n"
+    "graph of the configured scenario (threads.cfg on the search path), creates every card and skill,\n"
+    "plays frames and prints the graph, the cards played and the motion requested (INITIAL, READY,\n"
+    "PLAYING without and with the ball in sight). Anything wrong in the configuration gives exit code 2\n"
+    "with file:line messages.\n";
 
   /**
    * Plays frames in one game state and prints the cards played and the motion requested.
@@ -58,21 +59,9 @@ namespace
     std::cout << " -> motion " << TypeRegistry::getEnumName(motionRequest.motion) << "\n";
   }
 
-  int run(const std::vector<std::string>& arguments)
+  int run(const std::string& given)
   {
-    std::string config;
-    for(std::size_t i = 0; i < arguments.size(); ++i)
-    {
-      if(arguments[i] == "--config" && i + 1 < arguments.size())
-        config = arguments[++i];
-      else
-      {
-        std::cerr << "mcsda selfcheck: unknown argument '" << arguments[i] << "'\n"
-                  << usage;
-        return CommandLine::badInput;
-      }
-    }
-    config = CommandLine::configDirectory(config);
+    const std::string config = CommonOptions::configDirectory(given);
     const auto start = std::chrono::steady_clock::now();
 
     const Settings settings = Settings::load(config);
@@ -112,8 +101,26 @@ namespace
     std::cout << "field: " << 2.f * field.xPosOpponentGroundLine << " mm x " << 2.f * field.yPosLeftSideline << " mm\n";
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "self-check passed (" << static_cast<int>(ms) << " ms)\n";
-    return 0;
+    return CommandLine::done;
+  }
+
+  CommandLine::Run declare(CLI::App& app)
+  {
+    auto config = std::make_shared<std::string>();
+    CommandLine::describe(app, description);
+    CommonOptions::addConfig(app, *config);
+    return [config](const std::vector<std::string>&) {
+      try
+      {
+        return run(*config);
+      }
+      catch(const std::exception& error) // whatever is wrong in the configuration
+      {
+        std::cerr << "mcsda selfcheck: " << error.what() << "\n";
+        return CommandLine::badInput;
+      }
+    };
   }
 }
 
-MCSDA_COMMAND(selfCheck, "selfcheck", "check the framework on the configuration (load, build, play frames)", usage, run);
+MCSDA_COMMAND(selfCheck, "selfcheck", "check the framework on the configuration (load, build, play frames)", declare);

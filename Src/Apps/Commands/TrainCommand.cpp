@@ -6,298 +6,251 @@
  */
 
 #include "CommandLine.h"
+#include "CommonOptions.h"
+#include "Interruption.h"
+#include "Progress.h"
+#include "Results.h"
+#include "Scenarios.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/MCSDATrainer.h"
 #include "Platform/File.h"
 #include "Simulation/Scene/SceneLoader.h"
-#include "Tools/Streams/InStreams.h"
 #include <cerrno>
 #include <chrono>
-#include <csignal>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <sys/stat.h>
-#include <unistd.h>
 
 namespace
 {
-  const char* const usage =
-    "Usage: mcsda train [--demonstrations FILE] [--work DIR] [--policies DIR] [--save LIST]\n"
-    "                   [--iterations N] [--simulations K] [--horizon H] [--steps T]\n"
-    "                   [--backend simplified|full] [--seed S] [--threads T]\n"
-    "                   [--log DIR] [--log-every N] [--parameters FILE] [--config DIR]\n"
-    "                   [--fresh] [--quiet]\n\n"
+  const char* const description =
     "Monte Carlo Search with Data Aggregation (Algorithm 1 of the paper): learns the imitation policy\n"
     "from the demonstrations (iteration 0), then in each of N iterations plays a roll-in of T decision\n"
     "steps with the current policy (the learner team against the expert team), evaluates every feasible\n"
-    "action in each step by K rollouts of H steps, labels the step with the best action, aggregates\n"
-    "and retrains. Parameters come from Config/Learning/mcsda.cfg; the options override them.\n"
-    "  --demonstrations FILE  from mcsda collect (default demonstrations.dat); the imitation set is\n"
-    "                    'demonstrations' of them (mcsda.cfg, default 2000), drawn with the seed\n"
-    "  --work DIR        checkpoint.dat after every iteration, and at the end dataset.dat and\n"
-    "                    policy.cfg (default mcsda-training); an existing checkpoint is resumed\n"
-    "  --fresh           start again even if DIR has a checkpoint (it is replaced)\n"
-    "  --policies DIR    where the policies of the --save iterations go (default CONFIG/Policies):\n"
-    "                    mcsdaImitation.cfg (iteration 0) and mcsdaIteration<i>.cfg\n"
-    "  --save LIST       iterations to save, comma-separated (default 0,100,200,300,400,500)\n"
-    "  --iterations N    N (default 500)         --simulations K  K (default 8)\n"
-    "  --horizon H       H (default 3)           --steps T        T (default 10)\n"
-    "  --backend B       rollouts in the simplified model (default) or the full simulator\n"
-    "  --seed S          default 1; the same seed and inputs give the same policy\n"
-    "  --threads T       rollouts run on T threads (default 2); the result does not depend on it\n"
-    "  --parameters FILE default CONFIG/Learning/mcsda.cfg\n"
-    "  --log DIR         record roll-ins as match logs DIR/iteration<i>.log with the Monte Carlo\n"
-    "                    search of every labelled step (each action's value and its K rollouts);\n"
-    "                    mcsda render shows them; the training is the same with or without\n"
-    "  --log-every N     record iterations 1, 1+N, 1+2N, ... (default 1: all)\n"
-    "Ctrl-C stops after the current iteration's checkpoint (exit code 130); run the same command\n"
-    "again to resume. Exit code 2 for bad input (file:line or byte-offset messages).\n";
+    "action in each step by K rollouts of H steps, labels the step with the best action, aggregates and\n"
+    "retrains. Parameters come from CONFIG/Learning/mcsda.cfg (or --parameters); the options override\n"
+    "them. The imitation set is 'demonstrations' of the demonstrations (mcsda.cfg), drawn with the seed.\n"
+    "Ctrl-C stops after the current iteration's checkpoint (exit code 130); run the same command again\n"
+    "to resume.\n";
 
-  volatile std::sig_atomic_t interrupted = 0;
-
-  void onInterrupt(int)
+  struct Options
   {
-    interrupted = 1;
-  }
-
-  bool parseList(const std::string& text, std::set<int>& values)
-  {
-    values.clear();
-    std::stringstream stream(text);
-    std::string item;
-    while(std::getline(stream, item, ','))
-    {
-      long long value = 0;
-      if(!CommandLine::parseInteger(item, value) || value < 0)
-        return false;
-      values.insert(static_cast<int>(value));
-    }
-    return !values.empty();
-  }
+    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parameters, logs, backend, json;
+    std::vector<int> save = {0, 100, 200, 300, 400, 500};
+    int logEvery = 1, iterations = -1, simulations = -1, horizon = -1, steps = -1, threads = 2;
+    std::uint64_t seed = 1;
+    bool fresh = false, quiet = false;
+  };
 
   std::string policyName(int iteration)
   {
     return iteration == 0 ? std::string("mcsdaImitation.cfg") : "mcsdaIteration" + std::to_string(iteration) + ".cfg";
   }
 
-  int run(const std::vector<std::string>& arguments)
+  /** The parameters of the file with the options' overrides; false (and the message printed) if they are bad. */
+  bool readParameters(const Options& options, MCSDAParameters& parameters)
   {
-    if(CommandLine::wantsHelp(arguments))
+    if(!readMCSDAParameters(options.parameters, parameters))
     {
-      std::cout << usage;
-      return 0;
+      std::cerr << options.parameters << ": cannot read the training parameters\n";
+      return false;
     }
-    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parametersFile, logs;
-    long long logEvery = 1;
-    std::set<int> save = {0, 100, 200, 300, 400, 500};
-    long long iterations = -1, simulations = -1, horizon = -1, steps = -1, seed = 1, threads = 2;
-    std::string backend;
-    bool fresh = false, quiet = false;
-    for(std::size_t i = 0; i < arguments.size(); ++i)
+    if(options.iterations >= 0)
+      parameters.iterations = options.iterations;
+    if(options.simulations > 0)
+      parameters.simulations = options.simulations;
+    if(options.horizon > 0)
+      parameters.horizon = options.horizon;
+    if(options.steps > 0)
+      parameters.rollInSteps = options.steps;
+    if(!options.backend.empty())
+      parameters.backend = options.backend == "simplified" ? MCSDAParameters::simplified : MCSDAParameters::fullSimulator;
+    if(parameters.iterations < 0 || parameters.simulations < 1 || parameters.horizon < 1 || parameters.rollInSteps < 1 || parameters.decisionPeriod < 1)
     {
-      const std::string& option = arguments[i];
-      if(option == "--fresh" || option == "--quiet")
-      {
-        (option == "--fresh" ? fresh : quiet) = true;
-        continue;
-      }
-      const std::string value = i + 1 < arguments.size() ? arguments[++i] : std::string();
-      long long n = 0;
-      if(option == "--iterations" && CommandLine::parseInteger(value, n) && n >= 0)
-        iterations = n;
-      else if(option == "--simulations" && CommandLine::parseInteger(value, n) && n >= 1)
-        simulations = n;
-      else if(option == "--horizon" && CommandLine::parseInteger(value, n) && n >= 1)
-        horizon = n;
-      else if(option == "--steps" && CommandLine::parseInteger(value, n) && n >= 1)
-        steps = n;
-      else if(option == "--seed" && CommandLine::parseInteger(value, n) && n >= 0)
-        seed = n;
-      else if(option == "--threads" && CommandLine::parseInteger(value, n) && n >= 1 && n <= 64)
-        threads = n;
-      else if(option == "--log-every" && CommandLine::parseInteger(value, n) && n >= 1)
-        logEvery = n;
-      else if(option == "--log" && !value.empty())
-        logs = value;
-      else if(option == "--backend" && (value == "simplified" || value == "full"))
-        backend = value;
-      else if(option == "--save" && parseList(value, save))
-        continue;
-      else if(option == "--demonstrations" && !value.empty())
-        demonstrations = value;
-      else if(option == "--work" && !value.empty())
-        work = value;
-      else if(option == "--policies" && !value.empty())
-        policies = value;
-      else if(option == "--parameters" && !value.empty())
-        parametersFile = value;
-      else if(option == "--config" && !value.empty())
-        config = value;
-      else
-      {
-        std::cerr << "mcsda train: " << (option.rfind("--", 0) == 0 && value.empty() ? "option '" + option + "' needs a value or is unknown" : "bad option '" + option + " " + value + "'")
-                  << " (see mcsda train --help)\n";
-        return CommandLine::badInput;
-      }
+      std::cerr << options.parameters << ": iterations must be >= 0; simulations, horizon, rollInSteps and decisionPeriod >= 1\n";
+      return false;
     }
-    const std::string configDirectory = CommandLine::configDirectory(config);
-    if(parametersFile.empty())
-      parametersFile = configDirectory + "/Learning/mcsda.cfg";
-    if(policies.empty())
-      policies = configDirectory + "/Policies";
+    return true;
+  }
 
-    return CommandLine::runLoading("mcsda train", [&]() -> int {
-      MCSDAParameters parameters;
-      if(!readMCSDAParameters(parametersFile, parameters))
-      {
-        std::cerr << parametersFile << ": cannot read the training parameters\n";
-        return CommandLine::badInput;
-      }
-      if(iterations >= 0)
-        parameters.iterations = static_cast<int>(iterations);
-      if(simulations > 0)
-        parameters.simulations = static_cast<int>(simulations);
-      if(horizon > 0)
-        parameters.horizon = static_cast<int>(horizon);
-      if(steps > 0)
-        parameters.rollInSteps = static_cast<int>(steps);
-      if(!backend.empty())
-        parameters.backend = backend == "full" ? MCSDAParameters::fullSimulator : MCSDAParameters::simplified;
-      if(parameters.iterations < 0 || parameters.simulations < 1 || parameters.horizon < 1 || parameters.rollInSteps < 1 || parameters.decisionPeriod < 1)
-      {
-        std::cerr << parametersFile << ": iterations must be >= 0; simulations, horizon, rollInSteps and decisionPeriod >= 1\n";
-        return CommandLine::badInput;
-      }
-      const std::string missing = CommandLine::missingScenario(configDirectory, {parameters.learnerScenario, parameters.opponentScenario});
-      if(!missing.empty())
-      {
-        std::cerr << "mcsda train: no scenario '" << missing << "' in " << configDirectory << "/Scenarios\n";
-        return CommandLine::badInput;
-      }
-      for(const std::string& folder : {work, policies, logs})
-        if(!folder.empty() && mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
-        {
-          std::cerr << "mcsda train: cannot create the folder " << folder << "\n";
-          return 1;
-        }
-
-      const std::string sceneFile = configDirectory + "/Scenes/Game5vs5.ros2";
-      const SimModel model = SimModel::build(SceneLoader::load(sceneFile), configDirectory);
-      std::unique_ptr<MCSDATrainer> created;
+  /** Resumes the checkpoint or starts from the demonstrations; false (and the message printed) if either is bad. */
+  bool begin(MCSDATrainer& trainer, const Options& options, const std::set<int>& save, const std::string& checkpointFile)
+  {
+    if(!options.fresh && File::exists(checkpointFile))
+    {
       try
       {
-        created = std::make_unique<MCSDATrainer>(model, configDirectory, parameters, static_cast<std::uint64_t>(seed), static_cast<int>(threads));
+        trainer.resume(TrainerCheckpointFile::read(checkpointFile));
       }
-      catch(const std::invalid_argument& error)
+      catch(const DatasetError& error)
       {
-        std::cerr << parametersFile << ": " << error.what() << "\n";
-        return CommandLine::badInput;
+        std::cerr << error.what() << "\n";
+        return false;
       }
-      MCSDATrainer& trainer = *created;
-      const std::string checkpointFile = work + "/checkpoint.dat";
-      const auto savePolicy = [&](const MCSDATrainer& t) {
-        if(save.count(t.iteration()))
-          PolicyFile::write(policies + "/" + policyName(t.iteration()), t.policy());
-      };
-      if(!fresh && File::exists(checkpointFile))
+      catch(const std::runtime_error& error)
       {
-        try
-        {
-          trainer.resume(TrainerCheckpointFile::read(checkpointFile));
-        }
-        catch(const DatasetError& error)
-        {
-          std::cerr << error.what() << "\n";
-          return CommandLine::badInput;
-        }
-        catch(const std::runtime_error& error)
-        {
-          std::cerr << checkpointFile << ": " << error.what() << " (use --fresh to start again)\n";
-          return CommandLine::badInput;
-        }
-        if(!quiet)
-          std::fprintf(stderr, "resuming %s after iteration %d (%zu samples)\n", checkpointFile.c_str(), trainer.iteration(), trainer.dataset().size());
+        std::cerr << checkpointFile << ": " << error.what() << " (use --fresh to start again)\n";
+        return false;
+      }
+      if(!options.quiet)
+        std::cerr << "resuming " << checkpointFile << " after iteration " << trainer.iteration() << " (" << Figures::count(static_cast<long long>(trainer.dataset().size()), "sample", "samples")
+                  << ")\n";
+      return true;
+    }
+    const std::vector<DefenderSample> samples = DefenderDataset::read(options.demonstrations);
+    if(samples.empty())
+    {
+      std::cerr << options.demonstrations << ": no demonstrations to imitate\n";
+      return false;
+    }
+    trainer.start(samples);
+    // The policy before the checkpoint: a checkpointed iteration's policy is always saved.
+    if(save.count(trainer.iteration()))
+      PolicyFile::write(options.policies + "/" + policyName(trainer.iteration()), trainer.policy());
+    TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
+    return true;
+  }
+
+  void report(const Options& options, const MCSDATrainer& trainer, const std::set<int>& save, int first, int logged, double seconds)
+  {
+    Results out(options.json);
+    out.print("%s (%d this run) in %s; %s; policy: %s\n", Figures::count(trainer.iteration(), "iteration", "iterations").c_str(), trainer.iteration() - first,
+      Figures::seconds(seconds).c_str(), Figures::count(static_cast<long long>(trainer.dataset().size()), "sample", "samples").c_str(), trainer.policy().name.c_str());
+    const MCSDATrainer::Timings& timings = trainer.timings();
+    out.print("time of this run's iterations: roll-in %s, rollouts %s, retraining %s\n", Figures::seconds(timings.rollIn).c_str(), Figures::seconds(timings.rollouts).c_str(),
+      Figures::seconds(timings.retraining).c_str());
+    std::vector<std::string> written = {options.work + "/policy.cfg", options.work + "/dataset.dat"};
+    for(const int iteration : save)
+      if(iteration <= trainer.iteration())
+        written.push_back(options.policies + "/" + policyName(iteration));
+    std::string list;
+    for(const std::string& file : written)
+      list += (list.empty() ? "" : ", ") + file;
+    out.text() << "wrote " << list << (logged ? ", " + std::to_string(logged) + " roll-in " + (logged == 1 ? "log" : "logs") + " in " + options.logs : std::string()) << "\n";
+    nlohmann::json iterations = nlohmann::json::array();
+    const std::vector<float>& values = trainer.checkpoint().meanValues;
+    for(std::size_t i = 0; i < values.size(); ++i)
+      iterations.push_back({{"iteration", i + 1}, {"meanValue", values[i]}});
+    out.write({{"iterations", trainer.iteration()}, {"iterationsThisRun", trainer.iteration() - first}, {"seed", options.seed}, {"samples", trainer.dataset().size()},
+      {"policy", trainer.policy().name}, {"wallSeconds", seconds}, {"timings", {{"rollIn", timings.rollIn}, {"rollouts", timings.rollouts}, {"retraining", timings.retraining}}},
+      {"written", written}, {"rollInLogs", logged}, {"perIteration", iterations}});
+  }
+
+  int train(Options options)
+  {
+    MCSDAParameters parameters;
+    if(!readParameters(options, parameters))
+      return CommandLine::badInput;
+    const std::string configDirectory = CommonOptions::configDirectory(options.config);
+    const std::string unknown = Scenarios::unknown(configDirectory, {parameters.learnerScenario, parameters.opponentScenario});
+    if(!unknown.empty())
+    {
+      std::cerr << "mcsda train: " << unknown << "\n";
+      return CommandLine::badInput;
+    }
+    for(const std::string& folder : {options.work, options.policies, options.logs})
+      if(!folder.empty() && mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
+      {
+        std::cerr << "mcsda train: cannot create the folder " << folder << "\n";
+        return CommandLine::failed;
+      }
+    const std::string sceneFile = configDirectory + "/Scenes/Game5vs5.ros2";
+    const SimModel model = SimModel::build(SceneLoader::load(sceneFile), configDirectory);
+    std::unique_ptr<MCSDATrainer> created;
+    try
+    {
+      created = std::make_unique<MCSDATrainer>(model, configDirectory, parameters, options.seed, options.threads);
+    }
+    catch(const std::invalid_argument& error)
+    {
+      std::cerr << options.parameters << ": " << error.what() << "\n";
+      return CommandLine::badInput;
+    }
+    MCSDATrainer& trainer = *created;
+    const std::set<int> save(options.save.begin(), options.save.end());
+    const std::string checkpointFile = options.work + "/checkpoint.dat";
+    if(!begin(trainer, options, save, checkpointFile))
+      return CommandLine::badInput;
+
+    const Interruption interruption;
+    Progress progress(options.quiet);
+    const auto start = std::chrono::steady_clock::now();
+    const int first = trainer.iteration();
+    int logged = 0;
+    while(trainer.iteration() < parameters.iterations && !interruption.requested())
+    {
+      const int next = trainer.iteration() + 1;
+      if(!options.logs.empty() && (next - 1) % options.logEvery == 0)
+      {
+        const MCSDATrainer::RollInLog log = {options.logs + "/iteration" + std::to_string(next) + ".log", sceneFile,
+          "mcsda train: roll-in of iteration " + std::to_string(next) + ", seed " + std::to_string(options.seed)};
+        trainer.iterate(&log);
+        ++logged;
       }
       else
-      {
-        std::vector<DefenderSample> samples;
-        try
-        {
-          samples = DefenderDataset::read(demonstrations);
-        }
-        catch(const DatasetError& error)
-        {
-          std::cerr << error.what() << "\n";
-          return CommandLine::badInput;
-        }
-        if(samples.empty())
-        {
-          std::cerr << demonstrations << ": no demonstrations to imitate\n";
-          return CommandLine::badInput;
-        }
-        trainer.start(samples);
-        // The policy before the checkpoint: a checkpointed iteration's policy is always saved.
-        savePolicy(trainer);
-        TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
-      }
+        trainer.iterate();
+      if(save.count(trainer.iteration()))
+        PolicyFile::write(options.policies + "/" + policyName(trainer.iteration()), trainer.policy());
+      TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
+      const int done = trainer.iteration() - first, left = parameters.iterations - trainer.iteration();
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      progress.show(Figures::format("iteration %d/%d  dataset %zu  mean V(s,a*) %.3f  %.1f s  ETA %.0f s", trainer.iteration(), parameters.iterations, trainer.dataset().size(),
+        trainer.checkpoint().meanValues.back(), elapsed, elapsed / done * left));
+    }
+    progress.finish();
+    if(interruption.requested())
+    {
+      std::cerr << "mcsda train: interrupted after iteration " << trainer.iteration() << "; " << checkpointFile << " holds it, run the same command again to resume\n";
+      return CommandLine::interrupted;
+    }
+    DefenderDataset::write(options.work + "/dataset.dat", trainer.dataset());
+    PolicyFile::write(options.work + "/policy.cfg", trainer.policy());
+    report(options, trainer, save, first, logged, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return CommandLine::done;
+  }
 
-      interrupted = 0;
-      const auto previous = std::signal(SIGINT, onInterrupt);
-      const auto start = std::chrono::steady_clock::now();
-      const int first = trainer.iteration();
-      const bool terminal = isatty(STDERR_FILENO);
-      int logged = 0;
-      while(trainer.iteration() < parameters.iterations && !interrupted)
-      {
-        const int next = trainer.iteration() + 1;
-        if(!logs.empty() && (next - 1) % logEvery == 0)
-        {
-          const MCSDATrainer::RollInLog log = {logs + "/iteration" + std::to_string(next) + ".log", sceneFile,
-            "mcsda train: roll-in of iteration " + std::to_string(next) + ", seed " + std::to_string(seed)};
-          trainer.iterate(&log);
-          ++logged;
-        }
-        else
-          trainer.iterate();
-        savePolicy(trainer);
-        TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
-        const int done = trainer.iteration() - first, left = parameters.iterations - trainer.iteration();
-        if(!quiet && (terminal || left == 0 || trainer.iteration() % 50 == 0))
-        {
-          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          std::fprintf(stderr, "%siteration %d/%d  dataset %zu  mean V(s,a*) %.3f  %.1f s  ETA %.0f s%s", terminal ? "\r" : "", trainer.iteration(), parameters.iterations,
-            trainer.dataset().size(), trainer.checkpoint().meanValues.back(), elapsed, elapsed / done * left, terminal ? "   " : "\n");
-        }
-      }
-      std::signal(SIGINT, previous);
-      if(!quiet && terminal)
-        std::fprintf(stderr, "\n");
-      if(interrupted)
-      {
-        std::cerr << "mcsda train: interrupted after iteration " << trainer.iteration() << "; " << checkpointFile << " holds it, run the same command again to resume\n";
-        return 130;
-      }
-      DefenderDataset::write(work + "/dataset.dat", trainer.dataset());
-      PolicyFile::write(work + "/policy.cfg", trainer.policy());
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::printf("%d iterations (%d this run) in %.1f s; %zu samples; policy: %s\n", trainer.iteration(), trainer.iteration() - first, seconds, trainer.dataset().size(),
-        trainer.policy().name.c_str());
-      const MCSDATrainer::Timings& timings = trainer.timings();
-      std::printf("time of this run's iterations: roll-in %.1f s, rollouts %.1f s, retraining %.1f s\n", timings.rollIn, timings.rollouts, timings.retraining);
-      std::printf("wrote %s/policy.cfg, %s/dataset.dat", work.c_str(), work.c_str());
-      for(const int iteration : save)
-        if(iteration <= trainer.iteration())
-          std::printf(", %s/%s", policies.c_str(), policyName(iteration).c_str());
-      if(logged)
-        std::printf(", %d roll-in logs in %s", logged, logs.c_str());
-      std::printf("\n");
-      return 0;
-    });
+  int run(Options options)
+  {
+    const std::string configDirectory = CommonOptions::configDirectory(options.config);
+    if(options.parameters.empty())
+      options.parameters = configDirectory + "/Learning/mcsda.cfg";
+    if(options.policies.empty())
+      options.policies = configDirectory + "/Policies";
+    return CommandLine::runLoading("mcsda train", [&] { return train(options); });
+  }
+
+  CommandLine::Run declare(CLI::App& app)
+  {
+    auto options = std::make_shared<Options>();
+    CommandLine::describe(app, description);
+    app.add_option("--demonstrations", options->demonstrations, "the demonstrations, from mcsda collect")->capture_default_str()->type_name("FILE");
+    app.add_option("--work", options->work, "checkpoint.dat after every iteration, and at the end dataset.dat and policy.cfg; an existing checkpoint is resumed")
+      ->capture_default_str()
+      ->type_name("DIR");
+    app.add_flag("--fresh", options->fresh, "start again even if DIR has a checkpoint (it is replaced)");
+    app.add_option("--policies", options->policies, "where the policies of the --save iterations go (default CONFIG/Policies): mcsdaImitation.cfg (iteration 0) and mcsdaIteration<i>.cfg")
+      ->type_name("DIR");
+    app.add_option("--save", options->save, "iterations to save, comma-separated")->delimiter(',')->check(CommonOptions::range(0))->capture_default_str()->type_name("LIST");
+    app.add_option("--iterations", options->iterations, "N, the MCSDA iterations (default mcsda.cfg's)")->check(CommonOptions::range(0, 1000000))->type_name("N");
+    app.add_option("--simulations", options->simulations, "K, rollouts per action (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("K");
+    app.add_option("--horizon", options->horizon, "H, decision steps per rollout (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("H");
+    app.add_option("--steps", options->steps, "T, decision steps per roll-in (default mcsda.cfg's)")->check(CommonOptions::range(1, 100000))->type_name("T");
+    app.add_option("--backend", options->backend, "rollout back-end: simplified or fullSimulator (default mcsda.cfg's)")
+      ->check(CommonOptions::accepts([](const std::string& name) { return name == "simplified" || name == "fullSimulator" || name == "full"; }, "simplified or fullSimulator"))
+      ->type_name("NAME");
+    CommonOptions::addSeed(app, options->seed);
+    CommonOptions::addThreads(app, options->threads);
+    app.add_option("--parameters", options->parameters, "the training parameters (default CONFIG/Learning/mcsda.cfg)")->type_name("FILE");
+    app.add_option("--log", options->logs, "record roll-ins as match logs DIR/iteration<i>.log with the Monte Carlo search of every labelled step; mcsda render shows them; the training is the same with or without")
+      ->type_name("DIR");
+    app.add_option("--log-every", options->logEvery, "record iterations 1, 1+N, 1+2N, ...")->check(CommonOptions::range(1, 1000000))->capture_default_str()->type_name("N");
+    CommonOptions::addJson(app, options->json);
+    CommonOptions::addConfig(app, options->config);
+    CommonOptions::addQuiet(app, options->quiet);
+    return [options](const std::vector<std::string>&) { return run(*options); };
   }
 }
 
-MCSDA_COMMAND(train, "train", "imitation of the demonstrations, then Monte Carlo search with data aggregation", usage, run);
+MCSDA_COMMAND(train, "train", "imitation of the demonstrations, then Monte Carlo search with data aggregation", declare);

@@ -22,19 +22,6 @@ namespace
     std::snprintf(buffer, sizeof(buffer), "%u:%02u", ms / 60000, ms / 1000 % 60);
     return buffer;
   }
-
-  std::string escaped(const std::string& text)
-  {
-    std::string result;
-    for(const char c : text)
-    {
-      if(c == '"' || c == '\\')
-        result += '\\';
-      if(static_cast<unsigned char>(c) >= 0x20)
-        result += c;
-    }
-    return result;
-  }
 }
 
 std::string MatchReport::table(const Match& match)
@@ -51,7 +38,7 @@ std::string MatchReport::table(const Match& match)
   for(int team = 0; team < 2; ++team)
   {
     const TeamStatistics& t = stats.teams()[team];
-    const std::string name = std::string(team == 0 ? "first" : "second") + " (" + match.setup().scenarios[team] + ")";
+    const std::string name = "team " + std::to_string(team + 1) + " (" + match.setup().scenarios[team] + ")";
     char line[160];
     std::snprintf(line, sizeof(line), "%-20s %5d  %5d  %9.1f%%  %7d  %13d\n", name.c_str(), t.goals, t.shots, 100.0 * t.possession / playing, t.touches, t.interceptions);
     out << line;
@@ -69,30 +56,25 @@ std::string MatchReport::table(const Match& match)
   return out.str();
 }
 
-std::string MatchReport::json(const Match& match)
+nlohmann::json MatchReport::json(const Match& match)
 {
-  const SimModel& model = match.model();
   const MatchStatistics& stats = match.statistics();
   const WorldState& state = match.state();
-  std::ostringstream out;
-  out << "{\n  \"seed\": " << match.setup().seed << ",\n  \"scene\": \"" << escaped(match.setup().scene) << "\",\n  \"scenarios\": [\"" << escaped(match.setup().scenarios[0])
-      << "\", \"" << escaped(match.setup().scenarios[1]) << "\"],\n  \"playingTime\": " << stats.playingTime() << ",\n  \"frames\": " << match.frames()
-      << ",\n  \"score\": [" << state.game.score[0] << ", " << state.game.score[1] << "],\n  \"teams\": [";
-  for(int team = 0; team < 2; ++team)
-  {
-    const TeamStatistics& t = stats.teams()[team];
-    out << (team ? ", " : "") << "{\"goals\": " << t.goals << ", \"shots\": " << t.shots << ", \"possession\": " << t.possession << ", \"touches\": " << t.touches
-        << ", \"interceptions\": " << t.interceptions << "}";
-  }
-  out << "],\n  \"players\": [\n";
+  nlohmann::json players = nlohmann::json::array();
   for(std::size_t i = 0; i < stats.players().size(); ++i)
-  {
-    const PlayerStatistics& p = stats.players()[i];
-    out << "    {\"name\": \"" << escaped(model.robots[i].name) << "\", \"team\": " << p.team << ", \"number\": " << p.number << ", \"goals\": " << p.goals << ", \"shots\": " << p.shots
-        << ", \"kicks\": " << p.kicks << ", \"touches\": " << p.touches << ", \"interceptions\": " << p.interceptions << ", \"falls\": " << p.falls << ", \"penalties\": " << p.penalties
-        << ", \"reward\": " << (p.rewardSamples ? format("%.6f", p.averageReward()) : std::string("null")) << ", \"rewardSamples\": " << p.rewardSamples << "}"
-        << (i + 1 < stats.players().size() ? ",\n" : "\n");
-  }
-  out << "  ]\n}\n";
-  return out.str();
+    players.push_back(json(stats.players()[i], match.model().robots[i].name));
+  return {{"seed", match.setup().seed}, {"scene", match.setup().scene}, {"scenarios", match.setup().scenarios}, {"playingTime", stats.playingTime()}, {"frames", match.frames()},
+    {"score", {state.game.score[0], state.game.score[1]}}, {"teams", {json(stats.teams()[0]), json(stats.teams()[1])}}, {"players", players}};
+}
+
+nlohmann::json MatchReport::json(const TeamStatistics& team)
+{
+  return {{"goals", team.goals}, {"shots", team.shots}, {"possession", team.possession}, {"touches", team.touches}, {"interceptions", team.interceptions}};
+}
+
+nlohmann::json MatchReport::json(const PlayerStatistics& player, const std::string& name)
+{
+  return {{"name", name}, {"team", player.team}, {"number", player.number}, {"goals", player.goals}, {"shots", player.shots}, {"kicks", player.kicks}, {"touches", player.touches},
+    {"interceptions", player.interceptions}, {"falls", player.falls}, {"penalties", player.penalties},
+    {"reward", player.rewardSamples ? nlohmann::json(player.averageReward()) : nlohmann::json(nullptr)}, {"rewardSamples", player.rewardSamples}};
 }

@@ -115,8 +115,9 @@ std::string MatchSeries::table(const MatchSetup& setup, const std::vector<MatchR
       falls += player.falls;
     }
   }
-  std::snprintf(line, sizeof(line), "\n%zu matches, %s vs %s: goals %d : %d, wins %d : %d, %d draws\nrobots stayed on the carpet: %s (farthest %.2f of its half size); %d penalties, %d falls\n",
-    results.size(), setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), goals[0], goals[1], wins[0], wins[1], draws, farthest <= 1.f ? "yes" : "NO", farthest, penalties, falls);
+  std::snprintf(line, sizeof(line), "\n%zu matches, %s vs %s: goals %d : %d, wins %d : %d, %d draw%s\nrobots stayed on the carpet: %s (farthest %.2f of its half size); %d penalt%s, %d fall%s\n",
+    results.size(), setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), goals[0], goals[1], wins[0], wins[1], draws, draws == 1 ? "" : "s", farthest <= 1.f ? "yes" : "NO", farthest,
+    penalties, penalties == 1 ? "y" : "ies", falls, falls == 1 ? "" : "s");
   out << line;
   out << "\nplayer      matches with a touch   touches   kicks   goals   interceptions   reward\n";
   const std::size_t players = results.front().players.size();

@@ -751,7 +751,7 @@ TEST(MatchLogCommandTest, InfoPrintsTheSummary)
   EXPECT_EQ(err, "");
   for(const std::string& line : {files.path("match.log") + ": match log, format version 1, " + std::to_string(fs::file_size(files.path("match.log"))) + " bytes\n",
         std::string("seed: 81985529216486895\n"), std::string("scene: Config/Scenes/Game5vs5.ros2\n"), std::string("robots: 5 + 5\n"),
-        std::string("team 1 (team number 5): 5 robots, scenarios Default\n"), std::string("team 2 (team number 65535): 5 robots, scenarios DirectAttack, Default\n"),
+        std::string("team 1 (team number 5): 5 robots, scenario Default\n"), std::string("team 2 (team number 65535): 5 robots, scenarios DirectAttack, Default\n"),
         std::string("  robot21: team 2 player 1, colour blue, scenario DirectAttack\n"), std::string("frames: 36\n"), std::string("duration: 0:20:34 (match time)\n"),
         std::string("final score: 3:1\n"), std::string("events: 56\n"), std::string("  touches: 30\n"), std::string("  kicks: 12\n"), std::string("  goals: 4\n"),
         std::string("  outs: 5\n"), std::string("  penalties: 2\n"), std::string("  falls: 3\n"), std::string("  placements: 0\n")})
@@ -773,6 +773,7 @@ TEST(MatchLogCommandTest, BadLogPrintsTheErrorAndExitsWithTwo)
   EXPECT_EQ(runLog({"info", files.path("none.log")}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, files.path("none.log") + ": byte 0: cannot open (No such file or directory)\n");
   EXPECT_EQ(runLog({"show", files.path("match.log")}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err.rfind("Usage: mcsda log info FILE\n", 0), 0u) << err;
+  EXPECT_EQ(err, "mcsda log: A subcommand is required (see mcsda log --help)\n");
   EXPECT_EQ(runLog({"info"}, out, err), CommandLine::badInput);
+  EXPECT_EQ(err, "mcsda log info: FILE is required (see mcsda log info --help)\n");
 }

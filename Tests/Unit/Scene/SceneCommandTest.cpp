@@ -62,7 +62,7 @@ TEST(SceneCommandTest, MeshWritesAnIncludeThatLoads)
   std::string before;
   ASSERT_TRUE(File::readText(include, before));
   EXPECT_EQ(runScene({"mesh", MCSDA_SOURCE_DIR "/Tests/Data/Scenes/Meshes/cube.stl", include, "--unit", "parsec"}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda scene mesh: bad option '--unit parsec' (see mcsda scene --help)\n");
+  EXPECT_EQ(err, "mcsda scene mesh: --unit: parsec is not a length unit (see mcsda scene mesh --help)\n");
   std::ofstream(directory / "bad.stl") << "solid x\n facet";
   EXPECT_EQ(runScene({"mesh", (directory / "bad.stl").string(), include}, out, err), CommandLine::badInput);
   EXPECT_EQ(err.rfind("mcsda scene mesh: cannot import the mesh file '" + (directory / "bad.stl").string() + "': ", 0), 0u) << err;

@@ -32,7 +32,7 @@ namespace
   /** Everything a match leaves behind, as text. */
   std::string fingerprint(const Match& match)
   {
-    std::string text = MatchReport::json(match);
+    std::string text = MatchReport::json(match).dump();
     const WorldState& state = match.state();
     char buffer[96];
     for(int i = 0; i < state.robotCount; ++i)

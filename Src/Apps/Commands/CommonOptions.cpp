@@ -1,0 +1,132 @@
+/**
+ * @file Apps/Commands/CommonOptions.cpp
+ */
+
+#include "CommonOptions.h"
+#include "Simulation/Match/Match.h"
+#include <cmath>
+#include <cstdio>
+#include <sys/stat.h>
+
+namespace
+{
+  std::string number(double value)
+  {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g", value);
+    return text;
+  }
+
+  /** Parses "WxH" with W and H from 16 to 8192. */
+  bool parseSize(const std::string& text, int& width, int& height)
+  {
+    int w = 0, h = 0;
+    char end = 0;
+    if(std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &end) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+      return false;
+    width = w;
+    height = h;
+    return true;
+  }
+}
+
+CLI::Validator CommonOptions::range(double min, double max)
+{
+  const std::string description = std::isinf(max) ? "≥ " + number(min) : "in [" + number(min) + ", " + number(max) + "]";
+  return CLI::Validator(
+    [min, max, description](std::string& input) {
+      double value = 0.0;
+      if(!CLI::detail::lexical_cast(input, value) || !(value >= min && value <= max))
+        return input + " is not " + description;
+      return std::string();
+    },
+    description);
+}
+
+CLI::Validator CommonOptions::accepts(std::function<bool(const std::string&)> accepted, const std::string& what)
+{
+  return CLI::Validator([accepted, what](std::string& text) { return accepted(text) ? std::string() : text + " is not " + what; }, "");
+}
+
+void CommonOptions::addConfig(CLI::App& app, std::string& directory)
+{
+  app.add_option("--config", directory, "configuration folder (default ./Config, else the source tree's)")->type_name("DIR");
+}
+
+std::string CommonOptions::configDirectory(const std::string& given)
+{
+  if(!given.empty())
+    return given;
+  struct stat info;
+  if(stat("Config/settings.cfg", &info) == 0)
+    return "Config";
+  return std::string(MCSDA_SOURCE_DIR) + "/Config";
+}
+
+void CommonOptions::addScene(CLI::App& app, std::string& scene)
+{
+  app.add_option("--scene", scene, "the SimRobot scene (default CONFIG/Scenes/Game5vs5.ros2)")->type_name("FILE");
+}
+
+std::string CommonOptions::sceneFile(const std::string& given, const std::string& configDirectory)
+{
+  return given.empty() ? configDirectory + "/Scenes/Game5vs5.ros2" : given;
+}
+
+void CommonOptions::addSeed(CLI::App& app, std::uint64_t& seed)
+{
+  app.add_option("--seed", seed, "the random seed; the same seed and inputs give the same results")->check(range(0, 1e18))->capture_default_str()->type_name("N");
+}
+
+void CommonOptions::addThreads(CLI::App& app, int& threads)
+{
+  app.add_option("--threads", threads, "threads at once; the results do not depend on it")->check(range(1, 64))->capture_default_str()->type_name("T");
+}
+
+void CommonOptions::addQuiet(CLI::App& app, bool& quiet)
+{
+  app.add_flag("--quiet", quiet, "no progress line (it is drawn only on a terminal anyway)");
+}
+
+void CommonOptions::addJson(CLI::App& app, std::string& file)
+{
+  app.add_option("--json", file, "also write the results as JSON (atomically; schema in Docs/Schemas); - writes them to stdout instead of the text")->type_name("FILE");
+}
+
+void CommonOptions::addTeams(CLI::App& app, std::array<std::string, 2>& scenarios)
+{
+  app.add_option("--learner", scenarios[0], "team 1's scenario, CONFIG/Scenarios/SCENARIO (mcsda scenarios lists them)")->capture_default_str()->type_name("SCENARIO");
+  app.add_option("--opponent", scenarios[1], "team 2's scenario")->capture_default_str()->type_name("SCENARIO");
+}
+
+void CommonOptions::addMatchSetup(CLI::App& app, MatchSetup& setup)
+{
+  addTeams(app, setup.scenarios);
+  app.add_option_function<int>(
+       "--duration", [&setup](int seconds) { setup.halfDuration = seconds * 1000 / 2; },
+       "playing time of a match in seconds, split into two halves (default: 2 x halfDuration of CONFIG/Simulation/referee.cfg)")
+    ->check(range(1, 24 * 3600))
+    ->type_name("S");
+  app.add_flag_callback(
+    "--oracle", [&setup] { setup.oracle = 1; }, "ground-truth perception for every robot");
+}
+
+CLI::Option* CommonOptions::addMatches(CLI::App& app, int& matches)
+{
+  return app.add_option("--matches", matches, "matches, played with the seeds S, S+1, ... (S from --seed)")->check(range(1, 100000))->capture_default_str()->type_name("N");
+}
+
+void CommonOptions::addPicture(CLI::App& app, std::string& camera, int& width, int& height)
+{
+  app.add_option("--camera", camera, "broadcast (from the side, following the ball), top (orthographic, the whole carpet) or a robot's scene name (robot1, robot21, ...): its camera")
+    ->capture_default_str()
+    ->type_name("C");
+  app.add_option_function<std::string>(
+       "--size", [&width, &height](const std::string& text) { parseSize(text, width, height); }, "picture size, each side in [16, 8192], even for videos (default " + std::to_string(width) + "x" + std::to_string(height) + ")")
+    ->check(accepts([](const std::string& text) {
+      int w = 0, h = 0;
+      return parseSize(text, w, h);
+    },
+      "WxH with each side in [16, 8192]"))
+    ->type_name("WxH");
+}
