@@ -27,7 +27,7 @@ expectOneLine 2 "no scenario 'Nobody' in $CONFIG/Scenarios (there are: Default, 
 "$MCSDA" --help > help.txt
 grep -q "scenarios" help.txt && grep -q "^Exit codes: 0 done, 1 failed, 2 bad usage" help.txt || fail "--help: $(cat help.txt)"
 "$MCSDA" match --help > help.txt
-grep -q -- "--seed N:in \[0, 1e+18\]" help.txt && grep -q -- "--size WxH" help.txt && grep -q "^Exit codes" help.txt || fail "match --help: $(cat help.txt)"
+grep -q -- "--seed N:≥ 0" help.txt && grep -q -- "--size WxH" help.txt && grep -q "^Exit codes" help.txt || fail "match --help: $(cat help.txt)"
 set +e
 "$MCSDA" > /dev/null 2>&1
 [ $? = 2 ] || fail "mcsda without a command should exit with 2"
@@ -42,7 +42,12 @@ node -e 'const m = JSON.parse(require("fs").readFileSync("match.json")); if(m.se
 # Ctrl-C: exit code 130 and nothing written.
 ("$MCSDA" match --duration 86400 --log stopped.log --config "$CONFIG" > /dev/null 2> stopped.err) &
 pid=$!
-sleep 1
+# Once the log is begun the match is being played (its Ctrl-C handler set a moment later).
+while [ ! -e stopped.log.part ]; do
+  kill -0 "$pid" 2> /dev/null || fail "the match ended before it was interrupted: $(cat stopped.err)"
+  sleep 0.05
+done
+sleep 0.5
 kill -INT "$pid"
 status=0
 wait "$pid" || status=$?

@@ -45,7 +45,7 @@ grep -q "MCSDA searches: [1-9][0-9]* decisions; the policy chose the search's be
 expect 2 "plain.log: --searches, but the log holds no MCSDA searches" "$MCSDA" render plain.log --searches --out none.mp4
 expect 1 "cannot create the folder /proc/logs" "$MCSDA" train --demonstrations demos.dat --work training2 --policies training2 --iterations 1 \
   --log /proc/logs --config "$CONFIG" --quiet
-expect 2 "^mcsda train: --log-every: 0 is not in \[1, 1e+06\] (see mcsda train --help)$" "$MCSDA" train --demonstrations demos.dat --log-every 0
+expect 2 "^mcsda train: --log-every: 0 is not in \[1, 1000000\] (see mcsda train --help)$" "$MCSDA" train --demonstrations demos.dat --log-every 0
 expect 2 "--search needs --log or --video" "$MCSDA" match --duration 5 --search --config "$CONFIG" --quiet
 [ ! -e none.mp4 ] || fail "a video was written for bad input"
 echo "render searches: all checks passed"

@@ -13,7 +13,7 @@ namespace
   std::string number(double value)
   {
     char text[32];
-    std::snprintf(text, sizeof(text), "%g", value);
+    std::snprintf(text, sizeof(text), value == std::floor(value) && std::abs(value) < 1e15 ? "%.0f" : "%g", value);
     return text;
   }
 
@@ -75,7 +75,7 @@ std::string CommonOptions::sceneFile(const std::string& given, const std::string
 
 void CommonOptions::addSeed(CLI::App& app, std::uint64_t& seed)
 {
-  app.add_option("--seed", seed, "the random seed; the same seed and inputs give the same results")->check(range(0, 1e18))->capture_default_str()->type_name("N");
+  app.add_option("--seed", seed, "the random seed; the same seed and inputs give the same results")->check(range(0))->capture_default_str()->type_name("N");
 }
 
 void CommonOptions::addThreads(CLI::App& app, int& threads)

@@ -119,51 +119,30 @@ namespace
     std::unique_ptr<VideoEncoder> encoder;
   };
 
-  int playOne(const Options& options, const std::vector<std::string>& arguments)
+  /** What a match writes while it is played: its log, its video and the searches of its MCSDA decisions. */
+  class Outputs
   {
-    const auto start = std::chrono::steady_clock::now();
-    Match match(options.setup);
-    std::unique_ptr<MatchRecorder> recorder;
-    if(!options.log.empty())
+  public:
+    /** Throws std::invalid_argument for an unknown camera or unreadable search parameters. */
+    Outputs(const Options& options, const Match& match, const std::string& commandLine)
     {
-      std::string commandLine = "mcsda match";
-      for(const std::string& argument : arguments)
-        commandLine += " " + argument;
-      recorder = std::make_unique<MatchRecorder>(options.log, match, commandLine);
-    }
-    std::unique_ptr<LiveVideo> video;
-    if(!options.video.empty())
-    {
-      try
-      {
+      if(!options.log.empty())
+        recorder = std::make_unique<MatchRecorder>(options.log, match, commandLine);
+      if(!options.video.empty())
         video = std::make_unique<LiveVideo>(options, match);
-      }
-      catch(const std::invalid_argument& error)
+      if(options.search)
       {
-        std::cerr << "mcsda match: " << error.what() << "\n";
-        return CommandLine::badInput;
+        const std::string file = options.setup.configDirectory + "/Learning/mcsda.cfg";
+        MCSDAParameters parameters;
+        if(!readMCSDAParameters(file, parameters))
+          throw std::invalid_argument(file + ": cannot read the search parameters");
+        searcher = std::make_unique<DecisionSearch>(match, parameters);
       }
     }
-    std::unique_ptr<DecisionSearch> searcher;
-    std::optional<MatchLogSearch> latest; // for the video
-    SearchSummary searches;
-    if(options.search)
+
+    /** Records what the last step did. */
+    void afterStep(Match& match)
     {
-      const std::string file = options.setup.configDirectory + "/Learning/mcsda.cfg";
-      MCSDAParameters parameters;
-      if(!readMCSDAParameters(file, parameters))
-      {
-        std::cerr << file << ": cannot read the search parameters\n";
-        return CommandLine::badInput;
-      }
-      searcher = std::make_unique<DecisionSearch>(match, parameters);
-    }
-    const Interruption interruption;
-    Progress progress(options.quiet);
-    unsigned nextProgress = 0;
-    for(bool goesOn = true; goesOn && !interruption.requested();)
-    {
-      goesOn = match.step();
       if(recorder)
         recorder->record(match);
       if(searcher)
@@ -177,6 +156,76 @@ namespace
       if(video && match.thoughtInLastStep())
         video->encoder->push(video->renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate),
           latest && SearchOverlay::shows(*latest, match.state().time) ? &*latest : nullptr));
+    }
+
+    /** Leaves no unfinished log or video behind. */
+    void abandon()
+    {
+      recorder.reset();
+      video.reset();
+    }
+
+    void finish(const Match& match)
+    {
+      if(recorder)
+        recorder->close(match);
+      if(video)
+        video->encoder->finish();
+    }
+
+    bool searched() const { return searcher != nullptr; }
+    SearchSummary searches;
+
+  private:
+    std::unique_ptr<MatchRecorder> recorder;
+    std::unique_ptr<LiveVideo> video;
+    std::unique_ptr<DecisionSearch> searcher;
+    std::optional<MatchLogSearch> latest; // for the video
+  };
+
+  void report(const Options& options, const Match& match, const Outputs& outputs, double seconds)
+  {
+    Results out(options.json);
+    out.text() << MatchReport::table(match);
+    nlohmann::json json = MatchReport::json(match);
+    if(outputs.searched())
+    {
+      const SearchSummary& searches = outputs.searches;
+      out.print("\nMCSDA searches: %s; the policy chose the search's best action in %zu (%.1f %%)\n", Figures::count(static_cast<long long>(searches.decisions), "decision", "decisions").c_str(),
+        searches.followed, 100.0 * searches.followedShare());
+      json["searches"] = {{"decisions", searches.decisions}, {"followed", searches.followed}};
+    }
+    const double simulated = match.state().time / 1000.0;
+    out.text() << "\nsimulated " << Figures::seconds(simulated) << " in " << Figures::seconds(seconds) << " wall (" << Figures::times(simulated / std::max(seconds, 1e-9))
+               << " real time)\n";
+    json["wallSeconds"] = seconds;
+    out.write(json);
+  }
+
+  int playOne(const Options& options, const std::vector<std::string>& arguments)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Match match(options.setup);
+    std::string commandLine = "mcsda match";
+    for(const std::string& argument : arguments)
+      commandLine += " " + argument;
+    std::unique_ptr<Outputs> outputs;
+    try
+    {
+      outputs = std::make_unique<Outputs>(options, match, commandLine);
+    }
+    catch(const std::invalid_argument& error)
+    {
+      std::cerr << "mcsda match: " << error.what() << "\n";
+      return CommandLine::badInput;
+    }
+    const Interruption interruption;
+    Progress progress(options.quiet);
+    unsigned nextProgress = 0;
+    for(bool goesOn = true; goesOn && !interruption.requested();)
+    {
+      goesOn = match.step();
+      outputs->afterStep(match);
       if(match.state().time >= nextProgress)
       {
         nextProgress = match.state().time + 30000;
@@ -188,29 +237,12 @@ namespace
     progress.finish();
     if(interruption.requested())
     {
-      recorder.reset(); // removes the unfinished log
-      video.reset(); // and the unfinished video
+      outputs->abandon();
       std::cerr << "mcsda match: interrupted at " << Figures::seconds(match.state().time / 1000.0) << " of match time; nothing written\n";
       return CommandLine::interrupted;
     }
-    if(recorder)
-      recorder->close(match);
-    if(video)
-      video->encoder->finish();
-    Results out(options.json);
-    out.text() << MatchReport::table(match);
-    nlohmann::json json = MatchReport::json(match);
-    if(searcher)
-    {
-      out.print("\nMCSDA searches: %s; the policy chose the search's best action in %zu (%.1f %%)\n", Figures::count(static_cast<long long>(searches.decisions), "decision", "decisions").c_str(),
-        searches.followed, 100.0 * searches.followedShare());
-      json["searches"] = {{"decisions", searches.decisions}, {"followed", searches.followed}};
-    }
-    const double simulated = match.state().time / 1000.0;
-    out.text() << "\nsimulated " << Figures::seconds(simulated) << " in " << Figures::seconds(seconds) << " wall (" << Figures::times(simulated / std::max(seconds, 1e-9))
-               << " real time)\n";
-    json["wallSeconds"] = seconds;
-    out.write(json);
+    outputs->finish(match);
+    report(options, match, *outputs, seconds);
     return CommandLine::done;
   }
 

@@ -138,6 +138,37 @@ namespace
       {"written", written}, {"rollInLogs", logged}, {"perIteration", iterations}});
   }
 
+  /** The folders written into; false (and the message printed) if one cannot be created. */
+  bool makeFolders(const Options& options)
+  {
+    for(const std::string& folder : {options.work, options.policies, options.logs})
+      if(!folder.empty() && mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
+      {
+        std::cerr << "mcsda train: cannot create the folder " << folder << "\n";
+        return false;
+      }
+    return true;
+  }
+
+  /** One iteration, its roll-in logged if due, its policy saved if asked for, then the checkpoint; whether it was logged. */
+  bool iterate(MCSDATrainer& trainer, const Options& options, const std::set<int>& save, const std::string& checkpointFile, const std::string& sceneFile)
+  {
+    const int next = trainer.iteration() + 1;
+    const bool logged = !options.logs.empty() && (next - 1) % options.logEvery == 0;
+    if(logged)
+    {
+      const MCSDATrainer::RollInLog log = {options.logs + "/iteration" + std::to_string(next) + ".log", sceneFile,
+        "mcsda train: roll-in of iteration " + std::to_string(next) + ", seed " + std::to_string(options.seed)};
+      trainer.iterate(&log);
+    }
+    else
+      trainer.iterate();
+    if(save.count(trainer.iteration()))
+      PolicyFile::write(options.policies + "/" + policyName(trainer.iteration()), trainer.policy());
+    TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
+    return logged;
+  }
+
   int train(Options options)
   {
     MCSDAParameters parameters;
@@ -150,12 +181,8 @@ namespace
       std::cerr << "mcsda train: " << unknown << "\n";
       return CommandLine::badInput;
     }
-    for(const std::string& folder : {options.work, options.policies, options.logs})
-      if(!folder.empty() && mkdir(folder.c_str(), 0777) != 0 && errno != EEXIST)
-      {
-        std::cerr << "mcsda train: cannot create the folder " << folder << "\n";
-        return CommandLine::failed;
-      }
+    if(!makeFolders(options))
+      return CommandLine::failed;
     const std::string sceneFile = configDirectory + "/Scenes/Game5vs5.ros2";
     const SimModel model = SimModel::build(SceneLoader::load(sceneFile), configDirectory);
     std::unique_ptr<MCSDATrainer> created;
@@ -181,19 +208,9 @@ namespace
     int logged = 0;
     while(trainer.iteration() < parameters.iterations && !interruption.requested())
     {
-      const int next = trainer.iteration() + 1;
-      if(!options.logs.empty() && (next - 1) % options.logEvery == 0)
-      {
-        const MCSDATrainer::RollInLog log = {options.logs + "/iteration" + std::to_string(next) + ".log", sceneFile,
-          "mcsda train: roll-in of iteration " + std::to_string(next) + ", seed " + std::to_string(options.seed)};
-        trainer.iterate(&log);
-        ++logged;
-      }
-      else
-        trainer.iterate();
-      if(save.count(trainer.iteration()))
-        PolicyFile::write(options.policies + "/" + policyName(trainer.iteration()), trainer.policy());
-      TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
+      logged += iterate(trainer, options, save, checkpointFile, sceneFile) ? 1 : 0;
+      if(!progress.shown())
+        continue;
       const int done = trainer.iteration() - first, left = parameters.iterations - trainer.iteration();
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       progress.show(Figures::format("iteration %d/%d  dataset %zu  mean V(s,a*) %.3f  %.1f s  ETA %.0f s", trainer.iteration(), parameters.iterations, trainer.dataset().size(),
