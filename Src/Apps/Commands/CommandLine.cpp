@@ -20,6 +20,12 @@ namespace
   const char* const exitCodes = "Exit codes: 0 done, 1 failed, 2 bad usage or bad input (with file:line or byte-offset messages),\n"
                                 "130 interrupted (Ctrl-C).\n";
 
+  /** The innermost command parsed so far. */
+  const CLI::App& deepest(const CLI::App& app)
+  {
+    return app.get_subcommands().empty() ? app : deepest(*app.get_subcommands().front());
+  }
+
   /** "mcsda match", "mcsda log info": the commands parsed so far. */
   std::string commandPath(const CLI::App& app)
   {
@@ -100,7 +106,18 @@ int CommandLine::execute(const std::vector<std::string>& arguments)
   catch(const CLI::ParseError& error)
   {
     const std::string path = commandPath(app);
-    std::cerr << path << ": " << error.what() << " (see " << path << " --help)\n";
+    const CLI::App& parsed = deepest(app);
+    std::string message = error.what();
+    if(parsed.get_subcommands().empty() && parsed.get_require_subcommand_min() > 0)
+    {
+      const std::vector<const CLI::App*> choices = parsed.get_subcommands([](const CLI::App*) { return true; });
+      message = "needs a command: ";
+      for(std::size_t i = 0; i < choices.size(); ++i)
+        message += (i == 0 ? "" : i + 1 == choices.size() ? " or "
+                                                          : ", ") +
+          choices[i]->get_name();
+    }
+    std::cerr << path << ": " << message << " (see " << path << " --help)\n";
     return badInput;
   }
   const std::string path = commandPath(app);

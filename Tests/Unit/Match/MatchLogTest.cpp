@@ -773,7 +773,7 @@ TEST(MatchLogCommandTest, BadLogPrintsTheErrorAndExitsWithTwo)
   EXPECT_EQ(runLog({"info", files.path("none.log")}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, files.path("none.log") + ": byte 0: cannot open (No such file or directory)\n");
   EXPECT_EQ(runLog({"show", files.path("match.log")}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda log: A subcommand is required (see mcsda log --help)\n");
+  EXPECT_EQ(err, "mcsda log: needs a command: info (see mcsda log --help)\n");
   EXPECT_EQ(runLog({"info"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda log info: FILE is required (see mcsda log info --help)\n");
 }

@@ -44,6 +44,7 @@ TEST(SceneCommandTest, CheckReportsFileAndLineAndExitsWithTwo)
   EXPECT_EQ(err, file.string() + ":4: unknown element <Teapot>\n");
   std::filesystem::remove(file);
   EXPECT_EQ(runScene({"frobnicate", "x"}, out, err), CommandLine::badInput);
+  EXPECT_EQ(err, "mcsda scene: needs a command: check, info or mesh (see mcsda scene --help)\n");
 }
 
 TEST(SceneCommandTest, MeshWritesAnIncludeThatLoads)
