@@ -27,7 +27,7 @@ expectOneLine 2 "no scenario 'Nobody' in $CONFIG/Scenarios (there are: Default, 
 "$MCSDA" --help > help.txt
 grep -q "scenarios" help.txt && grep -q "^Exit codes: 0 done, 1 failed, 2 bad usage" help.txt || fail "--help: $(cat help.txt)"
 "$MCSDA" match --help > help.txt
-grep -q -- "--seed N:≥ 0" help.txt && grep -q -- "--size WxH" help.txt && grep -q "^Exit codes" help.txt || fail "match --help: $(cat help.txt)"
+grep -q -- "--seed N:>= 0" help.txt && grep -q -- "--size WxH" help.txt && grep -q "^Exit codes" help.txt || fail "match --help: $(cat help.txt)"
 set +e
 "$MCSDA" > /dev/null 2>&1
 [ $? = 2 ] || fail "mcsda without a command should exit with 2"

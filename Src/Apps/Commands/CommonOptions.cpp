@@ -32,7 +32,7 @@ namespace
 
 CLI::Validator CommonOptions::range(double min, double max)
 {
-  const std::string description = std::isinf(max) ? "≥ " + number(min) : "in [" + number(min) + ", " + number(max) + "]";
+  const std::string description = std::isinf(max) ? ">= " + number(min) : "in [" + number(min) + ", " + number(max) + "]";
   return CLI::Validator(
     [min, max, description](std::string& input) {
       double value = 0.0;

@@ -18,7 +18,7 @@ struct MatchSetup;
 
 namespace CommonOptions
 {
-  /** A check that a number lies in [min, max]; its description "in [min, max]" (or "≥ min") goes into --help. */
+  /** A check that a number lies in [min, max]; its description "in [min, max]" (or ">= min") goes into --help. */
   CLI::Validator range(double min, double max = std::numeric_limits<double>::infinity());
 
   /** A check that a value is accepted; "VALUE is not WHAT" otherwise. */

@@ -29,7 +29,7 @@ TEST(CommandLineTest, AValueOutOfRangeIsOneLineNamingTheOptionAndItsRange)
   EXPECT_EQ(runCommand("collect", {"--threads", "100"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda collect: --threads: 100 is not in [1, 64] (see mcsda collect --help)\n");
   EXPECT_EQ(runCommand("train", {"--seed=-1"}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda train: --seed: -1 is not ≥ 0 (see mcsda train --help)\n");
+  EXPECT_EQ(err, "mcsda train: --seed: -1 is not >= 0 (see mcsda train --help)\n");
   EXPECT_EQ(runCommand("collect", {"--matches", "many"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err.rfind("mcsda collect: --matches: ", 0), 0u) << err;
   EXPECT_EQ(runCommand("train", {"--log-every"}, out, err), CommandLine::badInput);
