@@ -37,6 +37,36 @@ namespace
     }
     return path;
   }
+
+  /** CLI11's message, or for a command without its sub-command the ones there are. */
+  std::string usageMessage(const CLI::App& app, const CLI::ParseError& error)
+  {
+    const CLI::App& parsed = deepest(app);
+    if(parsed.get_require_subcommand_min() == 0)
+      return error.what();
+    const std::vector<const CLI::App*> choices = parsed.get_subcommands([](const CLI::App*) { return true; });
+    std::string message = "needs a command: ";
+    for(std::size_t i = 0; i < choices.size(); ++i)
+      message += std::string(i == 0 ? "" : i + 1 == choices.size() ? " or "
+                                                                   : ", ") +
+        choices[i]->get_name();
+    return message;
+  }
+
+  /** "unknown option --x" or "unexpected argument y" for what the parsed commands left over, "" if nothing. */
+  std::string unexpected(const CLI::App& app)
+  {
+    for(const CLI::App* parsed = &app; parsed; parsed = parsed->get_subcommands().empty() ? nullptr : parsed->get_subcommands().front())
+    {
+      const std::vector<std::string> extras = parsed->remaining();
+      const auto option = std::find_if(extras.begin(), extras.end(), [](const std::string& extra) { return extra.rfind("-", 0) == 0; });
+      if(option != extras.end())
+        return "unknown option " + *option;
+      if(!extras.empty())
+        return "unexpected argument " + extras.front();
+    }
+    return "";
+  }
 }
 
 std::vector<const CommandLine::Command*>& CommandLine::commands()
@@ -106,29 +136,16 @@ int CommandLine::execute(const std::vector<std::string>& arguments)
   catch(const CLI::ParseError& error)
   {
     const std::string path = commandPath(app);
-    const CLI::App& parsed = deepest(app);
-    std::string message = error.what();
-    if(parsed.get_subcommands().empty() && parsed.get_require_subcommand_min() > 0)
-    {
-      const std::vector<const CLI::App*> choices = parsed.get_subcommands([](const CLI::App*) { return true; });
-      message = "needs a command: ";
-      for(std::size_t i = 0; i < choices.size(); ++i)
-        message += (i == 0 ? "" : i + 1 == choices.size() ? " or "
-                                                          : ", ") +
-          choices[i]->get_name();
-    }
-    std::cerr << path << ": " << message << " (see " << path << " --help)\n";
+    std::cerr << path << ": " << usageMessage(app, error) << " (see " << path << " --help)\n";
     return badInput;
   }
   const std::string path = commandPath(app);
-  for(const CLI::App* parsed = &app; parsed; parsed = parsed->get_subcommands().empty() ? nullptr : parsed->get_subcommands().front())
-    if(!parsed->remaining().empty())
-    {
-      const std::vector<std::string> extras = parsed->remaining();
-      const auto option = std::find_if(extras.begin(), extras.end(), [](const std::string& extra) { return extra.rfind("-", 0) == 0; });
-      std::cerr << path << ": " << (option != extras.end() ? "unknown option " + *option : "unexpected argument " + extras.front()) << " (see " << path << " --help)\n";
-      return badInput;
-    }
+  const std::string extra = unexpected(app);
+  if(!extra.empty())
+  {
+    std::cerr << path << ": " << extra << " (see " << path << " --help)\n";
+    return badInput;
+  }
   const CLI::App* selected = app.get_subcommands().front();
   try
   {
