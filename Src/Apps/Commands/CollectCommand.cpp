@@ -9,7 +9,6 @@
 #include "CommonOptions.h"
 #include "Progress.h"
 #include "Results.h"
-#include "Scenarios.h"
 #include "Learning/Demonstrations/DemonstrationCollector.h"
 #include "Simulation/Match/MatchSeries.h"
 #include <chrono>
@@ -118,14 +117,8 @@ namespace
 
   int run(Options options)
   {
-    options.setup.configDirectory = CommonOptions::configDirectory(options.config);
-    options.setup.scene = CommonOptions::sceneFile(options.setup.scene, options.setup.configDirectory);
-    const std::string unknown = Scenarios::unknown(options.setup.configDirectory, {options.setup.scenarios[0], options.setup.scenarios[1]});
-    if(!unknown.empty())
-    {
-      std::cerr << "mcsda collect: " << unknown << "\n";
+    if(!CommonOptions::completeMatchSetup("mcsda collect", options.config, options.setup))
       return CommandLine::badInput;
-    }
     return CommandLine::runLoading("mcsda collect", [&] { return collect(options); });
   }
 

@@ -3,7 +3,9 @@
  */
 
 #include "CommonOptions.h"
+#include "Scenarios.h"
 #include "Simulation/Match/Match.h"
+#include <iostream>
 #include <cmath>
 #include <cstdio>
 #include <sys/stat.h>
@@ -129,4 +131,14 @@ void CommonOptions::addPicture(CLI::App& app, std::string& camera, int& width, i
     },
       "WxH with each side in [16, 8192]"))
     ->type_name("WxH");
+}
+
+bool CommonOptions::completeMatchSetup(const std::string& command, const std::string& config, MatchSetup& setup)
+{
+  setup.configDirectory = configDirectory(config);
+  setup.scene = sceneFile(setup.scene, setup.configDirectory);
+  const std::string unknown = Scenarios::unknown(setup.configDirectory, {setup.scenarios[0], setup.scenarios[1]});
+  if(!unknown.empty())
+    std::cerr << command << ": " << unknown << "\n";
+  return unknown.empty();
 }

@@ -54,6 +54,12 @@ namespace CommonOptions
   /** --duration S (playing time of a match, split into two halves), --oracle and --learner/--opponent of a match. */
   void addMatchSetup(CLI::App& app, MatchSetup& setup);
 
+  /**
+   * Completes a match set-up from the options: its configuration folder from --config, its scene
+   * from --scene. False (the message printed after "COMMAND: ") if one of its scenarios does not exist.
+   */
+  bool completeMatchSetup(const std::string& command, const std::string& config, MatchSetup& setup);
+
   /** --matches N: matches played with the seeds S, S+1, ... */
   CLI::Option* addMatches(CLI::App& app, int& matches);
 

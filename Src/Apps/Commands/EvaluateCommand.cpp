@@ -9,7 +9,6 @@
 #include "CommonOptions.h"
 #include "Progress.h"
 #include "Results.h"
-#include "Scenarios.h"
 #include "Learning/Evaluation/PolicyEvaluation.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDAParametersFile.h"
@@ -146,14 +145,8 @@ namespace
 
   int run(Options options)
   {
-    options.setup.configDirectory = CommonOptions::configDirectory(options.config);
-    options.setup.scene = CommonOptions::sceneFile(options.setup.scene, options.setup.configDirectory);
-    const std::string unknown = Scenarios::unknown(options.setup.configDirectory, {options.setup.scenarios[0], options.setup.scenarios[1]});
-    if(!unknown.empty())
-    {
-      std::cerr << "mcsda evaluate: " << unknown << "\n";
+    if(!CommonOptions::completeMatchSetup("mcsda evaluate", options.config, options.setup))
       return CommandLine::badInput;
-    }
     return CommandLine::runLoading("mcsda evaluate", [&] { return evaluate(options); });
   }
 

@@ -9,7 +9,6 @@
 #include "Interruption.h"
 #include "Progress.h"
 #include "Results.h"
-#include "Scenarios.h"
 #include "Learning/SearchLog/SearchLog.h"
 #include "Learning/SearchLog/SearchSummary.h"
 #include "Learning/Training/DecisionSearch.h"
@@ -249,14 +248,8 @@ namespace
 
   int run(Options options, const std::vector<std::string>& arguments)
   {
-    options.setup.configDirectory = CommonOptions::configDirectory(options.config);
-    options.setup.scene = CommonOptions::sceneFile(options.setup.scene, options.setup.configDirectory);
-    const std::string unknown = Scenarios::unknown(options.setup.configDirectory, {options.setup.scenarios[0], options.setup.scenarios[1]});
-    if(!unknown.empty())
-    {
-      std::cerr << "mcsda match: " << unknown << "\n";
+    if(!CommonOptions::completeMatchSetup("mcsda match", options.config, options.setup))
       return CommandLine::badInput;
-    }
     if(options.search && options.log.empty() && options.video.empty())
     {
       std::cerr << "mcsda match: --search needs --log or --video to put the searches into\n";

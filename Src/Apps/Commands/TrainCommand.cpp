@@ -269,7 +269,7 @@ namespace
     app.add_option("--horizon", options->horizon, "H, decision steps per rollout (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("H");
     app.add_option("--steps", options->steps, "T, decision steps per roll-in (default mcsda.cfg's)")->check(CommonOptions::range(1, 100000))->type_name("T");
     app.add_option("--backend", options->backend, "rollout back-end: " + backendNames() + " (default mcsda.cfg's)")
-      ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, backendNames()))
+      ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, "a rollout back-end (" + backendNames() + ")"))
       ->type_name("NAME");
     CommonOptions::addSeed(app, options->seed);
     CommonOptions::addThreads(app, options->threads);
