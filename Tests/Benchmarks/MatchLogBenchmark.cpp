@@ -12,10 +12,10 @@
 
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Match/MatchLogWriter.h"
+#include "Unit/TemporaryFolder.h"
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 namespace
 {
@@ -29,9 +29,7 @@ namespace
   {
     Match()
     {
-      folder = fs::temp_directory_path() / ("mcsda_matchlog_benchmark_" + std::to_string(::getpid()));
-      fs::create_directories(folder);
-      path = (folder / "match.log").string();
+      path = folder.path("match.log");
       header.seed = 42;
       header.scene = "Config/Scenes/Game5vs5.ros2";
       header.configDirectory = "Config";
@@ -74,12 +72,6 @@ namespace
       }
     }
 
-    ~Match()
-    {
-      std::error_code ignored;
-      fs::remove_all(folder, ignored);
-    }
-
     void write() const
     {
       MatchLogWriter writer(path, header);
@@ -101,7 +93,7 @@ namespace
       writer.close(frames.back().time + 33, score);
     }
 
-    fs::path folder;
+    const TemporaryFolder folder;
     std::string path;
     MatchLogHeader header;
     std::vector<MatchLogFrame> frames;

@@ -22,6 +22,7 @@
 #include "Simulation/Match/Match.h"
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Scene/SceneLoader.h"
+#include "Unit/TemporaryFolder.h"
 #include <benchmark/benchmark.h>
 #include <cstdlib>
 #include <filesystem>
@@ -131,7 +132,8 @@ namespace
     std::vector<cv::Mat> images;
     for(std::size_t f = 0; f < 30; ++f)
       images.push_back(renderer.render(r.frames[f % r.frames.size()], 1.f / 30.f).clone());
-    const std::string path = (std::filesystem::temp_directory_path() / "mcsda-encode-benchmark.mp4").string();
+    const TemporaryFolder folder;
+    const std::string path = folder.path("mcsda-encode-benchmark.mp4");
     VideoEncoder encoder(path, 30.0, options.width, options.height);
     std::size_t f = 0;
     for(auto _ : state)
@@ -147,7 +149,8 @@ namespace
     ReplayRenderer::Options options;
     options.samples = samples;
     ReplayRenderer renderer(sceneModel, r.model.field, r.header, options);
-    const std::string path = (std::filesystem::temp_directory_path() / "mcsda-render-benchmark.mp4").string();
+    const TemporaryFolder folder;
+    const std::string path = folder.path("mcsda-render-benchmark.mp4");
     VideoEncoder encoder(path, 30.0, options.width, options.height);
     std::size_t f = 0;
     for(auto _ : state)

@@ -15,6 +15,7 @@
 
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/Scene/SceneModel.h"
+#include "Unit/TemporaryFolder.h"
 #include <benchmark/benchmark.h>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +24,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace
 {
@@ -35,16 +35,9 @@ namespace
   public:
     GeneratedScene()
     {
-      directory = fs::temp_directory_path() / ("mcsda_scene_benchmark_" + std::to_string(::getpid()));
       fs::create_directories(directory / "Includes");
       writeMesh(directory / "Includes" / "BigMesh.rsi2");
       writeScene(directory / "Game.ros2");
-    }
-
-    ~GeneratedScene()
-    {
-      std::error_code ignored;
-      fs::remove_all(directory, ignored);
     }
 
     std::string scenePath() const { return (directory / "Game.ros2").string(); }
@@ -135,7 +128,8 @@ namespace
         throw std::runtime_error("cannot write " + path.string());
     }
 
-    fs::path directory;
+    const TemporaryFolder temporary;
+    const fs::path directory = temporary.root();
     std::size_t meshBytes = 0;
   };
 

@@ -23,7 +23,6 @@ using FrameworkTest::contains;
 using FrameworkTest::errorOf;
 using FrameworkTest::readCfg;
 using FrameworkTest::startsWith;
-using FrameworkTest::TempDir;
 using FrameworkTest::writeCfg;
 using FrameworkTest::writeFile;
 
@@ -536,7 +535,7 @@ TEST(CfgParserTest, QuotedAttributeNames)
 
 TEST(CfgParserTest, OutMapFileWritesAtomically)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const std::string fileName = dir / "point.cfg";
   TestFwCfgPoint p;
   p.x = 1.25f;
@@ -552,7 +551,7 @@ TEST(CfgParserTest, OutMapFileWritesAtomically)
   ASSERT_TRUE(File::readText(fileName, text));
   EXPECT_EQ(text, "x = 1.25;\ny = -3;\n");
   int files = 0;
-  for(const auto& entry : std::filesystem::directory_iterator(dir.path))
+  for(const auto& entry : std::filesystem::directory_iterator(dir.root()))
   {
     ++files;
     EXPECT_EQ(entry.path().filename(), "point.cfg") << "no temporary file may be left";
@@ -568,7 +567,7 @@ TEST(CfgParserTest, OutMapFileWritesAtomically)
   ASSERT_TRUE(File::readText(fileName, text));
   EXPECT_EQ(text, "x = 7;\ny = -3;\n");
   files = 0;
-  for([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path))
+  for([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.root()))
     ++files;
   EXPECT_EQ(files, 1);
 
@@ -582,7 +581,7 @@ TEST(CfgParserTest, OutMapFileWritesAtomically)
 
 TEST(CfgParserTest, OutMapFileToAnUnwritablePathThrowsNamingThePath)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const std::string fileName = dir / "missingFolder/point.cfg";
   TestFwCfgPoint p;
   OutMapFile stream(fileName);
@@ -592,18 +591,18 @@ TEST(CfgParserTest, OutMapFileToAnUnwritablePathThrowsNamingThePath)
   EXPECT_FALSE(contains(message, "<nothing thrown>")) << message;
   EXPECT_FALSE(std::filesystem::exists(fileName));
   // The folder's contents stay unchanged.
-  EXPECT_TRUE(std::filesystem::is_empty(dir.path));
+  EXPECT_TRUE(std::filesystem::is_empty(dir.root()));
 }
 
 TEST(CfgParserTest, WriteAtomicallyKeepsTheOldFileIfTheTargetCannotBeReplaced)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   // A folder at the target's path: the rename fails, the temporary file must be removed.
   std::filesystem::create_directories(dir / "target.cfg/sub");
   const std::string message = errorOf<std::runtime_error>([&] { File::writeAtomically(dir / "target.cfg", "x = 1;\n"); });
   EXPECT_TRUE(contains(message, dir / "target.cfg")) << message;
   int files = 0;
-  for([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path))
+  for([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.root()))
     ++files;
   EXPECT_EQ(files, 1) << "no temporary file may be left";
   EXPECT_TRUE(std::filesystem::is_directory(dir / "target.cfg/sub"));
@@ -611,7 +610,7 @@ TEST(CfgParserTest, WriteAtomicallyKeepsTheOldFileIfTheTargetCannotBeReplaced)
 
 TEST(CfgParserTest, InMapFileOfAMissingFile)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   InMapFile in(dir / "none.cfg");
   EXPECT_FALSE(in.exists());
   TestFwCfgPoint p;
@@ -621,7 +620,7 @@ TEST(CfgParserTest, InMapFileOfAMissingFile)
 
 TEST(CfgParserTest, InMapFileReportsItsFileName)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "point.cfg", "x = 1;\ny = oops;\n");
   InMapFile in(dir / "point.cfg");
   ASSERT_TRUE(in.exists());
@@ -632,7 +631,7 @@ TEST(CfgParserTest, InMapFileReportsItsFileName)
 
 TEST(CfgParserTest, SymbolicValues)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "fieldDimensions.cfg", "a = 4500;\nb = -a;\nc = a;\nn = 3;\nm = -n;\nalpha = 90deg;\nbeta = -alpha;\n");
   InSymbolicMapFile in(dir / "fieldDimensions.cfg");
   ASSERT_TRUE(in.exists());
@@ -649,7 +648,7 @@ TEST(CfgParserTest, SymbolicValues)
 
 TEST(CfgParserTest, UnknownSymbolIsAnError)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const std::string fileName = dir / "fieldDimensions.cfg";
   writeFile(fileName, "a = 4500;\nb = -a;\nc = -xPosUnknown;\nn = 3;\nm = n;\nalpha = 0;\nbeta = 0;\n");
   InSymbolicMapFile in(fileName);

@@ -1,15 +1,15 @@
 /**
  * @file FrameworkTestSupport.h
  *
- * Helpers shared by the framework tests: temporary folders, writing files, reading .cfg text
- * and catching the text of the error a piece of code throws.
+ * Helpers shared by the framework tests: writing files, reading .cfg text and catching the text
+ * of the error a piece of code throws (temporary folders: Unit/TemporaryFolder.h).
  */
 
 #pragma once
 
 #include "Tools/Streams/InStreams.h"
 #include "Tools/Streams/OutStreams.h"
-#include <cstdlib>
+#include "Unit/TemporaryFolder.h"
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,31 +18,6 @@
 
 namespace FrameworkTest
 {
-  /** A fresh folder below the system's temporary folder, removed with everything in it at the end. */
-  class TempDir
-  {
-  public:
-    TempDir()
-    {
-      std::string pattern = (std::filesystem::temp_directory_path() / "mcsdaFwTestXXXXXX").string();
-      if(!mkdtemp(pattern.data()))
-        throw std::runtime_error("cannot create a temporary folder");
-      path = pattern;
-    }
-    ~TempDir()
-    {
-      std::error_code ignored;
-      std::filesystem::remove_all(path, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    /** The path of something inside the folder. */
-    std::string operator/(const std::string& relative) const { return (path / relative).string(); }
-
-    std::filesystem::path path;
-  };
-
   /** Writes a file, creating its folders. */
   inline void writeFile(const std::string& fileName, const std::string& text)
   {

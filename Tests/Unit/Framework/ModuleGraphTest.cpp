@@ -23,7 +23,6 @@
 using FrameworkTest::contains;
 using FrameworkTest::errorOf;
 using FrameworkTest::readCfg;
-using FrameworkTest::TempDir;
 using FrameworkTest::writeFile;
 
 STREAMABLE(TestFwMgA, {, (int)(0) value, });
@@ -652,7 +651,7 @@ TEST_F(ModuleGraphTest, DefinesParametersDefaults)
 
 TEST_F(ModuleGraphTest, LoadsParametersFromLowerFirstCfg)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "Config/Scenarios/Default/testFwMgLoader.cfg", "gain = 17;\nlabel = \"from the file\";\nangle = 45deg;\n");
   Settings settings;
   Global::Scope global(settings, dir / "Config");
@@ -671,7 +670,7 @@ TEST_F(ModuleGraphTest, LoadsParametersFromLowerFirstCfg)
 
 TEST_F(ModuleGraphTest, LoadsParametersErrors)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   Settings settings;
   Global::Scope global(settings, dir / "Config");
   ModuleManager manager(configuration({{"TestFwMgG", "TestFwMgLoader"}}), "threads.cfg");

@@ -22,7 +22,6 @@
 using FrameworkTest::contains;
 using FrameworkTest::errorOf;
 using FrameworkTest::startsWith;
-using FrameworkTest::TempDir;
 using FrameworkTest::writeFile;
 
 STREAMABLE(TestFwPsParameters,
@@ -47,7 +46,7 @@ namespace
     "Robots/Default/", "Locations/Default/", "Scenarios/Default/", ""};
 
   /** Writes "<folder>name" with origin = the folder into every folder. */
-  void writeEverywhere(const TempDir& dir, const std::string& name, const std::vector<std::string>& folders = allFolders)
+  void writeEverywhere(const TemporaryFolder& dir, const std::string& name, const std::vector<std::string>& folders = allFolders)
   {
     for(const std::string& folder : folders)
       writeFile(dir / ("Config/" + folder + name), "origin = \"" + (folder.empty() ? std::string("Config") : folder) + "\";\n");
@@ -63,7 +62,7 @@ namespace
 
 TEST(ParameterSearchPathTest, SearchPathOfARobot)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const Settings settings = robotSettings();
   Global::Scope global(settings, dir / "Config");
   const std::string config = dir / "Config";
@@ -84,7 +83,7 @@ TEST(ParameterSearchPathTest, DefaultLocationAndScenarioAreNotSearchedTwice)
 
 TEST(ParameterSearchPathTest, FirstHitWinsFileByFile)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeEverywhere(dir, "testFwPsModule.cfg");
   const Settings settings = robotSettings();
   Global::Scope global(settings, dir / "Config");
@@ -100,7 +99,7 @@ TEST(ParameterSearchPathTest, FirstHitWinsFileByFile)
 
 TEST(ParameterSearchPathTest, EachFileIsSearchedOnItsOwn)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "Config/Scenarios/Match/first.cfg", "origin = Match;\n");
   writeFile(dir / "Config/Scenarios/Default/first.cfg", "origin = Default;\n");
   writeFile(dir / "Config/Scenarios/Default/second.cfg", "origin = Default;\n");
@@ -115,7 +114,7 @@ TEST(ParameterSearchPathTest, EachFileIsSearchedOnItsOwn)
 
 TEST(ParameterSearchPathTest, LocationsDefaultIsUsedWhenLocationIsDefault)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeEverywhere(dir, "field.cfg", {"Locations/Lab/", "Locations/Default/", "Scenarios/Default/", ""});
   {
     const Settings settings = robotSettings("Default", "Default");
@@ -137,7 +136,7 @@ TEST(ParameterSearchPathTest, LocationsDefaultIsUsedWhenLocationIsDefault)
 
 TEST(ParameterSearchPathTest, ScenarioOverridesDefaultScenario)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeEverywhere(dir, "behaviorControl.cfg", {"Scenarios/Match/", "Scenarios/Default/"});
   {
     const Settings settings = robotSettings("Default", "Match");
@@ -153,7 +152,7 @@ TEST(ParameterSearchPathTest, ScenarioOverridesDefaultScenario)
 
 TEST(ParameterSearchPathTest, PrefixAndFileName)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "Config/Scenarios/Default/BehaviorControl/codeReleaseKickAtGoalCard.cfg", "origin = card;\n");
   writeFile(dir / "Config/Scenarios/Default/codeReleaseKickAtGoalCard.cfg", "origin = wrong;\n");
   writeFile(dir / "Config/Robots/Default/special.cfg", "origin = special;\n");
@@ -168,7 +167,7 @@ TEST(ParameterSearchPathTest, PrefixAndFileName)
 
 TEST(ParameterSearchPathTest, MissingFileListsTheSearchedFolders)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const Settings settings = robotSettings();
   Global::Scope global(settings, dir / "Config");
   const std::string message = errorOf<ConfigError>([] { loadOrigin("TestFwPsMissing"); });
@@ -183,7 +182,7 @@ TEST(ParameterSearchPathTest, MissingFileListsTheSearchedFolders)
 
 TEST(ParameterSearchPathTest, AFolderOfTheNameIsNoFile)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   std::filesystem::create_directories(dir / "Config/Robots/Default/folder.cfg");
   writeFile(dir / "Config/Scenarios/Default/folder.cfg", "origin = file;\n");
   const Settings settings = robotSettings();
@@ -193,7 +192,7 @@ TEST(ParameterSearchPathTest, AFolderOfTheNameIsNoFile)
 
 TEST(ParameterSearchPathTest, MalformedParameterFileNamesItsPath)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "Config/Robots/Keller/Head/broken.cfg", "origin = \"unclosed;\n");
   const Settings settings = robotSettings();
   Global::Scope global(settings, dir / "Config");
@@ -234,7 +233,7 @@ TEST(ParameterSearchPathTest, ScopesNestAndAreThreadLocal)
 
 TEST(ParameterSearchPathTest, SettingsFile)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeFile(dir / "Config/settings.cfg",
     "teamNumber = 5;\nteamPort = 10005;\nteamColor = red;\nplayerNumber = 2;\nlocation = Lab;\nscenario = Match;\nmagicNumber = 7;\n");
   const Settings settings = Settings::load(dir / "Config");
@@ -265,7 +264,7 @@ TEST(ParameterSearchPathTest, SettingsFile)
 
 TEST(ParameterSearchPathTest, SettingsFileErrors)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const std::string missing = errorOf<ConfigError>([&] { Settings::load(dir / "Config"); });
   EXPECT_EQ(missing, (dir / "Config") + "/settings.cfg: cannot be opened");
   writeFile(dir / "Config/settings.cfg", "teamNumber = 5;\nteamPort = 10005;\nteamColor = pink;\nplayerNumber = 2;\nlocation = Lab;\nscenario = Match;\n");
@@ -277,7 +276,7 @@ TEST(ParameterSearchPathTest, SettingsFileErrors)
 
 TEST(ParameterSearchPathTest, ThreadsCfgIsFoundOnTheSearchPath)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   const std::string threads = "defaultRepresentations = [];\nthreads = [];\n";
   writeFile(dir / "Config/Scenarios/Default/threads.cfg", threads);
   writeFile(dir / "Config/Scenarios/Match/threads.cfg", "defaultRepresentations = [Match];\nthreads = [];\n");
@@ -298,7 +297,7 @@ TEST(ParameterSearchPathTest, ThreadsCfgIsFoundOnTheSearchPath)
     EXPECT_TRUE(config.defaultRepresentations.empty());
   }
   {
-    TempDir empty;
+    TemporaryFolder empty;
     const Settings settings = robotSettings("Default", "Default");
     Global::Scope global(settings, empty / "Config");
     std::string path;

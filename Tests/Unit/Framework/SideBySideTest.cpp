@@ -23,7 +23,6 @@
 #include <thread>
 #include <vector>
 
-using FrameworkTest::TempDir;
 using FrameworkTest::writeFile;
 
 STREAMABLE(TestFwSbsCount, {, (long long)(0) value, });
@@ -82,7 +81,7 @@ namespace
    * A configuration shared by all robots: the default parameters in Scenarios/Default and, for the
    * heads Alpha and Beta, their own counter steps.
    */
-  void writeConfig(const TempDir& dir)
+  void writeConfig(const TemporaryFolder& dir)
   {
     writeFile(dir / "Config/Scenarios/Default/threads.cfg",
       "defaultRepresentations = [];\n"
@@ -158,7 +157,7 @@ namespace
 
 TEST(SideBySideTest, OneRobotAlone)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeConfig(dir);
   Robot robot(dir / "Config", "Default", "Default");
   EXPECT_EQ(robot.order(), (std::vector<std::string>{"TestFwSbsCounter", "TestFwSbsObserver", "TestFwSbsScaler"}));
@@ -169,7 +168,7 @@ TEST(SideBySideTest, OneRobotAlone)
 
 TEST(SideBySideTest, TwoRobotsInterleavedInOneThread)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeConfig(dir);
   Robot alpha(dir / "Config", "Alpha", "Default");
   Robot beta(dir / "Config", "Beta", "Hall");
@@ -188,8 +187,8 @@ TEST(SideBySideTest, TwoRobotsInterleavedInOneThread)
 
 TEST(SideBySideTest, RobotsOfDifferentConfigurationFolders)
 {
-  TempDir first;
-  TempDir second;
+  TemporaryFolder first;
+  TemporaryFolder second;
   writeConfig(first);
   writeConfig(second);
   writeFile(second / "Config/Scenarios/Default/testFwSbsScaler.cfg", "factor = 11;\n");
@@ -207,7 +206,7 @@ TEST(SideBySideTest, RobotsOfDifferentConfigurationFolders)
 
 TEST(SideBySideTest, TwoRobotsOnTwoThreads)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeConfig(dir);
   constexpr int frames = 20000;
   struct Result
@@ -251,7 +250,7 @@ TEST(SideBySideTest, TwoRobotsOnTwoThreads)
 
 TEST(SideBySideTest, RobotsBuiltInOneThreadRunOnOthers)
 {
-  TempDir dir;
+  TemporaryFolder dir;
   writeConfig(dir);
   Robot alpha(dir / "Config", "Alpha", "Default");
   Robot beta(dir / "Config", "Beta", "Hall");

@@ -9,23 +9,15 @@
 #include "Learning/Policy/PolicyFile.h"
 #include "Tools/Streams/InStreams.h"
 #include "Unit/Learning/SyntheticSamples.h"
+#include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 namespace
 {
   namespace fs = std::filesystem;
-
-  struct TemporaryFolder
-  {
-    fs::path path = fs::temp_directory_path() / ("mcsda_policyfile_test_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    TemporaryFolder() { fs::create_directories(path); }
-    ~TemporaryFolder() { fs::remove_all(path); }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-  };
 
   void expectEqual(const DefenderPolicy& a, const DefenderPolicy& b)
   {
@@ -70,7 +62,7 @@ TEST(PolicyFileTest, ALearnedPolicyReadsBackIdentically)
   settings.trees = 4;
   DefenderPolicy policy = learnDefenderPolicy(syntheticSamples(1500, 21, 0.2), settings);
   policy.name = "forest \"quoted\"; with = signs";
-  const std::string path = folder.file("learned.cfg");
+  const std::string path = folder.path("learned.cfg");
   PolicyFile::write(path, policy);
   expectEqual(PolicyFile::read(path), policy);
 
@@ -91,34 +83,34 @@ TEST(PolicyFileTest, ALearnedPolicyReadsBackIdentically)
 TEST(PolicyFileTest, WritesAtomicallyAndLeavesNoTemporaryFile)
 {
   const TemporaryFolder folder;
-  const std::string path = folder.file("policy.cfg");
+  const std::string path = folder.path("policy.cfg");
   DefenderPolicy policy = learnDefenderPolicy(syntheticSamples(300, 22), PolicyLearnerSettings());
   PolicyFile::write(path, policy);
   policy.iteration = 7;
   PolicyFile::write(path, policy);
   EXPECT_EQ(PolicyFile::read(path).iteration, 7);
   std::vector<std::string> names;
-  for(const fs::directory_entry& entry : fs::directory_iterator(folder.path))
+  for(const fs::directory_entry& entry : fs::directory_iterator(folder.root()))
     names.push_back(entry.path().filename().string());
   EXPECT_EQ(names, std::vector<std::string>{"policy.cfg"});
-  EXPECT_THROW(PolicyFile::write(folder.file("no/such/folder/policy.cfg"), policy), std::runtime_error);
+  EXPECT_THROW(PolicyFile::write(folder.path("no/such/folder/policy.cfg"), policy), std::runtime_error);
 }
 
 TEST(PolicyFileTest, MalformedOrInvalidFilesGiveFileAndLine)
 {
   const TemporaryFolder folder;
-  const std::string malformed = folder.file("malformed.cfg");
+  const std::string malformed = folder.path("malformed.cfg");
   std::ofstream(malformed) << "name = \"x\";\niteration = 0;\ntrees = [\n  {nodes = [{feature = -1; threshold = 0; below = 0; above = 0; action = jump;}];},\n];\n";
   std::string message = errorOf(malformed);
   EXPECT_NE(message.find(malformed + ":4:"), std::string::npos) << message;
   EXPECT_NE(message.find("jump"), std::string::npos) << message;
 
-  const std::string invalid = folder.file("invalid.cfg");
+  const std::string invalid = folder.path("invalid.cfg");
   std::ofstream(invalid) << "name = \"x\";\niteration = 0;\ntrees = [{nodes = [{feature = 2; threshold = 0; below = 0; above = 5; action = stand;}];}];\n";
   message = errorOf(invalid);
   EXPECT_NE(message.find(invalid + ": invalid policy: tree 0 node 0: child"), std::string::npos) << message;
 
-  message = errorOf(folder.file("missing.cfg"));
+  message = errorOf(folder.path("missing.cfg"));
   EXPECT_NE(message.find("missing.cfg: cannot open"), std::string::npos) << message;
 
   // The malformed policy of the command line test.

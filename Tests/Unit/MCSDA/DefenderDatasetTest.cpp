@@ -7,6 +7,7 @@
 
 #include "Learning/Dataset/DefenderDataset.h"
 #include "Tools/Streams/Crc32.h"
+#include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <cstring>
 #include <filesystem>
@@ -71,10 +72,11 @@ TEST(DefenderDatasetTest, RoundTripKeepsEveryField)
 
 TEST(DefenderDatasetTest, WrittenAtomicallyAndReadBack)
 {
-  const std::string path = (std::filesystem::temp_directory_path() / "mcsdaDatasetTest.dat").string();
+  const TemporaryFolder folder;
+  const std::string path = folder.path("mcsdaDatasetTest.dat");
   DefenderDataset::write(path, someSamples());
   EXPECT_EQ(DefenderDataset::read(path).size(), 7u);
-  EXPECT_THROW(DefenderDataset::write((std::filesystem::temp_directory_path() / "no" / "such" / "d.dat").string(), someSamples()), std::runtime_error);
+  EXPECT_THROW(DefenderDataset::write(folder.path("no/such/d.dat"), someSamples()), std::runtime_error);
   EXPECT_EQ(DefenderDataset::read(path).size(), 7u) << "a failed write of another file changes nothing";
   std::filesystem::remove(path);
   try

@@ -253,7 +253,7 @@ namespace
 
 TEST(MatchLogTest, RoundTripKeepsEveryField)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const TestMatch match = makeMatch(10, 2000);
   writeMatch(files.path("match.log"), match);
   const MatchLog log = MatchLogReader::read(files.path("match.log"));
@@ -279,7 +279,7 @@ TEST(MatchLogTest, RoundTripKeepsEveryField)
 
 TEST(MatchLogTest, StreamingReturnsTheRecordsInWrittenOrder)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const TestMatch match = makeMatch(3, 40);
   writeMatch(files.path("match.log"), match);
   MatchLogReader reader(files.path("match.log"));
@@ -304,7 +304,7 @@ TEST(MatchLogTest, StreamingReturnsTheRecordsInWrittenOrder)
 
 TEST(MatchLogTest, ZeroRobotsAndNoFramesRoundTrip)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const TestMatch match = makeMatch(0, 0);
   writeMatch(files.path("empty.log"), match);
   const MatchLog log = MatchLogReader::read(files.path("empty.log"));
@@ -316,7 +316,7 @@ TEST(MatchLogTest, ZeroRobotsAndNoFramesRoundTrip)
 
 TEST(MatchLogTest, IdenticalInputGivesIdenticalFiles)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const TestMatch match = makeMatch(10, 500);
   writeMatch(files.path("a.log"), match);
   writeMatch(files.path("b.log"), match);
@@ -333,7 +333,7 @@ TEST(MatchLogTest, BytesAreAsDocumented)
 {
   // Docs/MatchLog.md: a header without robots and strings is 37 bytes of payload, an event 19,
   // the end 14; every record is type, length, payload, CRC-32 of the three.
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   MatchLogHeader header;
   header.seed = 0x1122334455667788ull;
   header.teamNumbers[0] = 0x0102;
@@ -374,7 +374,7 @@ TEST(MatchLogTest, BytesAreAsDocumented)
 
 TEST(MatchLogWriterTest, WritesToThePartFileUntilClose)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("match.log");
   const TestMatch match = makeMatch(10, 400);
   {
@@ -399,7 +399,7 @@ TEST(MatchLogWriterTest, WritesToThePartFileUntilClose)
 
 TEST(MatchLogWriterTest, DestructorWithoutCloseLeavesNothing)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("interrupted.log");
   const TestMatch match = makeMatch(10, 300);
   {
@@ -410,7 +410,7 @@ TEST(MatchLogWriterTest, DestructorWithoutCloseLeavesNothing)
   }
   EXPECT_FALSE(fs::exists(path));
   EXPECT_FALSE(fs::exists(path + ".part"));
-  EXPECT_TRUE(fs::is_empty(files.folder));
+  EXPECT_TRUE(fs::is_empty(files.root()));
 
   // An interrupted match leaves an earlier log of the same name as it was.
   writeMatch(path, makeMatch(2, 3));
@@ -425,7 +425,7 @@ TEST(MatchLogWriterTest, DestructorWithoutCloseLeavesNothing)
 
 TEST(MatchLogWriterTest, CannotCreateNamesThePathAndTheReason)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("no/such/folder/match.log");
   try
   {
@@ -442,7 +442,7 @@ TEST(MatchLogWriterTest, DiskFullThrowsAndLeavesNothing)
 {
   if(!fs::exists("/dev/full"))
     GTEST_SKIP() << "no /dev/full";
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("full.log");
   fs::create_symlink("/dev/full", path + ".part"); // Writing through it fails with ENOSPC.
   try
@@ -460,7 +460,7 @@ TEST(MatchLogWriterTest, DiskFullThrowsAndLeavesNothing)
 
 TEST(MatchLogWriterTest, FailedRenameThrowsAndLeavesNothing)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("taken");
   fs::create_directories(path + "/inside"); // A non-empty folder cannot be renamed over.
   {
@@ -485,7 +485,7 @@ TEST(MatchLogWriterTest, FailedRenameThrowsAndLeavesNothing)
 
 TEST(MatchLogWriterTest, RefusesWhatTheFormatCannotHold)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("refused.log");
   EXPECT_THROW((MatchLogWriter(path, makeHeader(15))), std::invalid_argument);
   MatchLogHeader badTeam = makeHeader(2);
@@ -494,7 +494,7 @@ TEST(MatchLogWriterTest, RefusesWhatTheFormatCannotHold)
   MatchLogHeader longName = makeHeader(2);
   longName.scene = std::string(MatchLogFormat::maxStringLength + 1, 'x');
   EXPECT_THROW((MatchLogWriter(path, longName)), std::invalid_argument);
-  EXPECT_TRUE(fs::is_empty(files.folder)); // Nothing is created for a header that is refused.
+  EXPECT_TRUE(fs::is_empty(files.root())); // Nothing is created for a header that is refused.
 
   MatchLogWriter writer(path, makeHeader(2));
   EXPECT_THROW(writer.write(makeFrame(0, 3)), std::invalid_argument);
@@ -512,7 +512,7 @@ TEST(MatchLogWriterTest, RefusesWhatTheFormatCannotHold)
 
 TEST(MatchLogReaderTest, EveryCutIsReportedAsTruncation)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   writeMatch(files.path("small.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("small.log"));
   const std::vector<std::size_t> starts = recordStarts(log);
@@ -540,7 +540,7 @@ TEST(MatchLogReaderTest, EveryCutIsReportedAsTruncation)
 
 TEST(MatchLogReaderTest, FlippedByteInEveryRecordIsAChecksumMismatch)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   writeMatch(files.path("small.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("small.log"));
   const std::vector<std::size_t> starts = recordStarts(log);
@@ -563,7 +563,7 @@ TEST(MatchLogReaderTest, FlippedByteInEveryRecordIsAChecksumMismatch)
 
 TEST(MatchLogReaderTest, EveryFlippedBitIsAnError)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   writeMatch(files.path("small.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("small.log"));
   for(std::size_t at = 0; at < log.size(); ++at)
@@ -578,7 +578,7 @@ TEST(MatchLogReaderTest, EveryFlippedBitIsAnError)
 
 TEST(MatchLogReaderTest, BadMagicIsNotAMatchLog)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   writeMatch(files.path("good.log"), makeMatch(2, 3));
   Bytes log = readBytes(files.path("good.log"));
   log[2] = 'X';
@@ -589,12 +589,12 @@ TEST(MatchLogReaderTest, BadMagicIsNotAMatchLog)
   writeBytes(files.path("text.log"), "hello");
   EXPECT_EQ(readError(files.path("text.log")).message(), "not a match log (the file does not start with \"MCSDALOG\")");
   EXPECT_EQ(readError(files.path("missing.log")).message(), "cannot open (No such file or directory)");
-  EXPECT_EQ(readError(files.folder.string()).message(), "not a regular file");
+  EXPECT_EQ(readError(files.root().string()).message(), "not a regular file");
 }
 
 TEST(MatchLogReaderTest, FutureVersionIsUnsupported)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   writeMatch(files.path("good.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("good.log"));
   writeBytes(files.path("future.log"), fileHeader(2) + log.substr(12));
@@ -605,7 +605,7 @@ TEST(MatchLogReaderTest, FutureVersionIsUnsupported)
 
 TEST(MatchLogReaderTest, UnknownRecordWithAGoodChecksumIsSkipped)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const TestMatch match = makeMatch(2, 3);
   writeMatch(files.path("good.log"), match);
   const Bytes log = readBytes(files.path("good.log"));
@@ -632,7 +632,7 @@ TEST(MatchLogReaderTest, UnknownRecordWithAGoodChecksumIsSkipped)
 
 TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("additions.log");
   {
     MatchLogWriter writer(path, makeHeader(2));
@@ -678,7 +678,7 @@ TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
 
 TEST(MatchLogReaderTest, MalformedPayloadsAreNamed)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("malformed.log");
   const Bytes header = payloadOf(makeHeader(2));
   const Bytes headerRecord = makeRecord(MatchLogFormat::headerRecord, header);
@@ -731,7 +731,7 @@ TEST(MatchLogReaderTest, MalformedPayloadsAreNamed)
 
 TEST(MatchLogReaderTest, RecordsOutOfOrderAreRefused)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("order.log");
   const Bytes headerRecord = makeRecord(MatchLogFormat::headerRecord, payloadOf(makeHeader(2)));
   const Bytes frameRecord = makeRecord(MatchLogFormat::frameRecord, payloadOf(makeFrame(0, 2)));
@@ -763,7 +763,7 @@ TEST(MatchLogReaderTest, RecordsOutOfOrderAreRefused)
 
 TEST(MatchLogCommandTest, InfoPrintsTheSummary)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   TestMatch match = makeMatch(10, 36);
   match.events.clear();
   match.eventsAfterFrame.clear();
@@ -799,7 +799,7 @@ TEST(MatchLogCommandTest, InfoPrintsTheSummary)
 
 TEST(MatchLogCommandTest, BadLogPrintsTheErrorAndExitsWithTwo)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   writeMatch(files.path("match.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("match.log"));
   writeBytes(files.path("cut.log"), log.substr(0, log.size() - 1));

@@ -1,14 +1,15 @@
 /**
  * @file MatchLogTestSupport.h
  *
- * What the match log tests share: a fresh folder per test, files as bytes, and records and
- * logs built byte by byte (correct lengths and checksums around any payload), and mcsda log run
- * with its output captured.
+ * What the match log tests share: files as bytes, records and logs built byte by byte (correct
+ * lengths and checksums around any payload), and mcsda log run with its output captured. Each
+ * test writes its files into a TemporaryFolder (Unit/TemporaryFolder.h).
  */
 
 #pragma once
 
 #include "Unit/CommandTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include "Simulation/Match/MatchLogFormat.h"
 #include "Simulation/Match/MatchLogPayload.h"
 #include "Tools/Streams/Crc32.h"
@@ -17,28 +18,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace MatchLogTestSupport
 {
   using Bytes = std::string;
-
-  /** A fresh folder per test, removed afterwards. */
-  class MatchLogFiles
-  {
-  public:
-    MatchLogFiles()
-    {
-      const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
-      folder = std::filesystem::temp_directory_path() / ("mcsdaMatchLogTest_" + std::to_string(::getpid()) + "_" + test->test_suite_name() + "_" + test->name());
-      std::filesystem::remove_all(folder);
-      std::filesystem::create_directories(folder);
-    }
-    ~MatchLogFiles() { std::filesystem::remove_all(folder); }
-    std::string path(const std::string& name) const { return (folder / name).string(); }
-    std::filesystem::path folder;
-  };
 
   inline Bytes readBytes(const std::string& path)
   {

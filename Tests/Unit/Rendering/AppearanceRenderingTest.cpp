@@ -11,6 +11,7 @@
 #include "Rendering/RenderScene.h"
 #include "Rendering/SceneRenderer.h"
 #include "Simulation/Scene/SceneLoader.h"
+#include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
@@ -53,8 +54,8 @@ TEST(AppearanceRenderingTest, ImportedMeshesRenderWithTheirSurfaces)
 
 TEST(AppearanceRenderingTest, ATextureIsMappedByPositionAndRepeats)
 {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("mcsda-texture-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(folder);
+  const TemporaryFolder temporary;
+  const std::filesystem::path folder = temporary.root();
   // Left half red, right half blue.
   cv::Mat texture(8, 8, CV_8UC3, cv::Scalar(255, 0, 0));
   texture(cv::Rect(0, 0, 4, 8)).setTo(cv::Scalar(0, 0, 255));
@@ -85,5 +86,4 @@ TEST(AppearanceRenderingTest, ATextureIsMappedByPositionAndRepeats)
   // A missing texture file is a clear error.
   std::filesystem::remove(folder / "halves.png");
   EXPECT_THROW(SceneRenderer(context, scene), std::runtime_error);
-  std::filesystem::remove_all(folder);
 }

@@ -8,6 +8,7 @@
  */
 
 #include "Rendering/VideoEncoder.h"
+#include "Unit/TemporaryFolder.h"
 #include <algorithm>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -18,13 +19,6 @@
 
 namespace
 {
-  std::filesystem::path folder()
-  {
-    const std::filesystem::path path = std::filesystem::temp_directory_path() / ("mcsda-video-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(path);
-    return path;
-  }
-
   /** Frame i: grey with a red square moving to the right. */
   cv::Mat frame(int i)
   {
@@ -36,7 +30,8 @@ namespace
 
 TEST(VideoEncoderTest, AVideoDecodesWithItsFramesSizeRateAndContent)
 {
-  const std::string path = (folder() / "video.mp4").string();
+  const TemporaryFolder folder;
+  const std::string path = (folder.root() / "video.mp4").string();
   {
     VideoEncoder encoder(path, 30.0, 320, 240);
     EXPECT_FALSE(std::filesystem::exists(path)) << "written under a temporary name first";
@@ -86,7 +81,8 @@ TEST(VideoEncoderTest, AVideoDecodesWithItsFramesSizeRateAndContent)
 
 TEST(VideoEncoderTest, AWriterGivenUpLeavesNothingBehind)
 {
-  const std::string path = (folder() / "abandoned.mp4").string();
+  const TemporaryFolder folder;
+  const std::string path = (folder.root() / "abandoned.mp4").string();
   std::string temporary;
   {
     VideoEncoder encoder(path, 30.0, 320, 240);
@@ -101,9 +97,9 @@ TEST(VideoEncoderTest, AWriterGivenUpLeavesNothingBehind)
 
 TEST(VideoEncoderTest, BadPathsAndSizesAreRefused)
 {
-  EXPECT_THROW(VideoEncoder((folder() / "odd.mp4").string(), 30.0, 321, 240), std::runtime_error);
-  EXPECT_THROW(VideoEncoder((folder() / "video.avi").string(), 30.0, 320, 240), std::runtime_error);
-  EXPECT_THROW(VideoEncoder((folder() / "no" / "such" / "folder.mp4").string(), 30.0, 320, 240), std::runtime_error);
+  const TemporaryFolder folder;
+  EXPECT_THROW(VideoEncoder((folder.root() / "odd.mp4").string(), 30.0, 321, 240), std::runtime_error);
+  EXPECT_THROW(VideoEncoder((folder.root() / "video.avi").string(), 30.0, 320, 240), std::runtime_error);
+  EXPECT_THROW(VideoEncoder((folder.root() / "no" / "such" / "folder.mp4").string(), 30.0, 320, 240), std::runtime_error);
   EXPECT_THROW(VideoEncoder("/proc/video.mp4", 30.0, 320, 240), std::runtime_error);
-  std::filesystem::remove_all(folder());
 }

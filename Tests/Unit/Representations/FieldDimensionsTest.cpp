@@ -11,6 +11,7 @@
 #include "Tools/Settings.h"
 #include "Tools/Streams/InStreams.h"
 #include "Tools/Streams/OutStreams.h"
+#include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,7 @@
 #include <random>
 #include <regex>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <filesystem>
 
 namespace
 {
@@ -47,26 +47,16 @@ namespace
   class TemporaryConfig
   {
   public:
-    explicit TemporaryConfig(const std::string& fieldDimensions)
+    explicit TemporaryConfig(const std::string& fieldDimensions) : directory(folder.root().string()), file(folder.path("Locations/Default/fieldDimensions.cfg"))
     {
-      char pattern[] = "/tmp/mcsdaFieldDimensionsXXXXXX";
-      const char* created = mkdtemp(pattern);
-      EXPECT_NE(created, nullptr);
-      directory = created ? created : "/tmp";
-      mkdir((directory + "/Locations").c_str(), 0755);
-      mkdir((directory + "/Locations/Default").c_str(), 0755);
-      file = directory + "/Locations/Default/fieldDimensions.cfg";
+      std::filesystem::create_directories(folder.path("Locations/Default"));
       File::writeAtomically(file, fieldDimensions);
     }
 
-    ~TemporaryConfig()
-    {
-      unlink(file.c_str());
-      rmdir((directory + "/Locations/Default").c_str());
-      rmdir((directory + "/Locations").c_str());
-      rmdir(directory.c_str());
-    }
+  private:
+    const TemporaryFolder folder;
 
+  public:
     std::string directory;
     std::string file;
   };

@@ -11,6 +11,7 @@
 #include "Simulation/Scene/ComplexAppearanceWriter.h"
 #include "Simulation/Scene/MeshFileImporter.h"
 #include "SceneTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
@@ -88,7 +89,8 @@ TEST(MeshImportTest, EveryFormatAssimpWritesReadsBackAsTheSameCube)
   Assimp::Importer importer;
   const aiScene* cube = importer.ReadFile(meshDirectory + "cube.stl", 0);
   ASSERT_NE(cube, nullptr) << importer.GetErrorString();
-  const std::filesystem::path directory = std::filesystem::temp_directory_path() / "mcsdaMeshImportTest";
+  const TemporaryFolder folder;
+  const std::filesystem::path directory = folder.path("mcsdaMeshImportTest");
   std::filesystem::create_directories(directory);
   Assimp::Exporter exporter;
   for(const auto& [format, extension] : std::vector<std::pair<std::string, std::string>>{

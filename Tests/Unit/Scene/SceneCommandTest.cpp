@@ -6,6 +6,7 @@
 
 #include "Unit/CommandTestSupport.h"
 #include "Platform/File.h"
+#include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +38,8 @@ TEST(SceneCommandTest, InfoSummarisesTheScene)
 
 TEST(SceneCommandTest, CheckReportsFileAndLineAndExitsWithTwo)
 {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "mcsdaSceneCommandTest.ros2";
+  const TemporaryFolder folder;
+  const std::filesystem::path file = folder.path("mcsdaSceneCommandTest.ros2");
   std::ofstream(file) << "<Simulation>\n<Scene>\n<Compound>\n<Teapot/>\n</Compound>\n</Scene>\n</Simulation>\n";
   std::string out, err;
   EXPECT_EQ(runScene({"check", file.string()}, out, err), CommandLine::badInput);
@@ -48,7 +50,8 @@ TEST(SceneCommandTest, CheckReportsFileAndLineAndExitsWithTwo)
 
 TEST(SceneCommandTest, MeshWritesAnIncludeThatLoads)
 {
-  const std::filesystem::path directory = std::filesystem::temp_directory_path() / "mcsdaSceneMeshCommandTest";
+  const TemporaryFolder folder;
+  const std::filesystem::path directory = folder.path("mcsdaSceneMeshCommandTest");
   std::filesystem::create_directories(directory);
   const std::string include = (directory / "Cube.rsi2").string();
   std::string out, err;

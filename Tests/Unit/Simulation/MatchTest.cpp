@@ -13,6 +13,7 @@
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/World/SimReferee.h"
 #include "SimTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <thread>
@@ -54,7 +55,8 @@ namespace
   /** Plays a match with a log and returns the log's bytes. */
   std::string playLogged(std::uint64_t seed, const std::string& name)
   {
-    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    const TemporaryFolder folder;
+    const std::string path = folder.path(name);
     Match match(shortMatch(seed));
     MatchRecorder recorder(path, match, "MatchTest");
     for(bool goesOn = true; goesOn;)
@@ -122,7 +124,8 @@ TEST(MatchTest, SameSeedGivesAByteIdenticalLogAlsoOnTwoThreads)
 
 TEST(MatchTest, LogHoldsEveryFrameAndTheResult)
 {
-  const std::string path = (std::filesystem::temp_directory_path() / "mcsdaMatchTestE.log").string();
+  const TemporaryFolder folder;
+  const std::string path = folder.path("mcsdaMatchTestE.log");
   Match match(shortMatch(3));
   {
     MatchRecorder recorder(path, match, "MatchTest");

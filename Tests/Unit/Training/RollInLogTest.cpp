@@ -10,12 +10,12 @@
 #include "Learning/SearchLog/SearchLog.h"
 #include "Learning/Training/MCSDATrainer.h"
 #include "TrainingTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
-#include <unistd.h>
 
 using namespace TrainingTestSupport;
 
@@ -42,19 +42,6 @@ namespace
                                                                      : DefenderAction::moveDown;
     });
   }
-
-  class LogFolder
-  {
-  public:
-    LogFolder() : folder(fs::temp_directory_path() / ("mcsdaRollInLogTest_" + std::to_string(::getpid()) + "_" + testing::UnitTest::GetInstance()->current_test_info()->name()))
-    {
-      fs::remove_all(folder);
-      fs::create_directories(folder);
-    }
-    ~LogFolder() { fs::remove_all(folder); }
-    std::string path(const std::string& name) const { return (folder / name).string(); }
-    fs::path folder;
-  };
 
   std::string bytes(const std::string& path)
   {
@@ -145,7 +132,7 @@ namespace
 
 TEST(RollInLogTest, HoldsTheSearchOfEveryLabelledStateAndLeavesTheTrainingAsItIs)
 {
-  const LogFolder folder;
+  const TemporaryFolder folder;
   const MCSDAParameters parameters = small();
   MCSDATrainer logged(model(), configDirectory(), parameters, 4, 2), plain(model(), configDirectory(), parameters, 4, 2);
   logged.start(demonstrations());
@@ -180,7 +167,7 @@ TEST(RollInLogTest, HoldsTheSearchOfEveryLabelledStateAndLeavesTheTrainingAsItIs
 
 TEST(RollInLogTest, FullSimulatorRolloutsAreRecordedToo)
 {
-  const LogFolder folder;
+  const TemporaryFolder folder;
   MCSDAParameters parameters = small("fullSimulator");
   parameters.simulations = 2;
   parameters.rollInSteps = 2;
@@ -199,7 +186,7 @@ TEST(RollInLogTest, FullSimulatorRolloutsAreRecordedToo)
 
 TEST(RollInLogTest, TheSameSeedGivesTheSameLog)
 {
-  const LogFolder folder;
+  const TemporaryFolder folder;
   const MCSDAParameters parameters = small();
   std::string files[2];
   for(int run = 0; run < 2; ++run)
@@ -217,7 +204,7 @@ TEST(RollInLogTest, TheSameSeedGivesTheSameLog)
 
 TEST(RollInLogTest, AnUnwritableLogStopsTheIterationAndChangesNothing)
 {
-  const LogFolder folder;
+  const TemporaryFolder folder;
   const MCSDAParameters parameters = small();
   MCSDATrainer trainer(model(), configDirectory(), parameters, 4, 2), plain(model(), configDirectory(), parameters, 4, 2);
   trainer.start(demonstrations());

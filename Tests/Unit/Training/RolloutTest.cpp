@@ -10,6 +10,7 @@
 #include "Learning/Training/Rollouts/FullSimulator/FullSimulatorRollout.h"
 #include "Learning/Training/RolloutEvaluator.h"
 #include "TrainingTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -72,7 +73,8 @@ TEST(RolloutBackendsTest, BothBackEndsAreRegisteredByTheirConfigurationNames)
 
 TEST(RolloutBackendsTest, ABackEndsParameterFileIsReadStrictly)
 {
-  const std::string folder = ::testing::TempDir() + "rolloutBackends";
+  const TemporaryFolder temporary;
+  const std::string folder = temporary.path("rolloutBackends");
   std::filesystem::create_directories(folder);
   File::writeAtomically(folder + "/simplified.cfg", "stepDuration = 50;\n");
   MCSDAParameters parameters = TrainingTestSupport::parameters();

@@ -12,6 +12,7 @@
 #include "Learning/Training/MCSDATrainer.h"
 #include "Platform/File.h"
 #include "TrainingTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -149,7 +150,8 @@ TEST(MCSDATrainerTest, AResumedTrainingEndsAsAnUninterruptedOne)
   for(int i = 0; i < 4; ++i)
     uninterrupted.iterate();
 
-  const std::string file = testing::TempDir() + "/mcsdaResumeTest.dat";
+  const TemporaryFolder folder;
+  const std::string file = folder.path("mcsdaResumeTest.dat");
   {
     MCSDATrainer killed(model(), configDirectory(), parameters, 2, 1);
     killed.start(demonstrations());
@@ -216,10 +218,11 @@ TEST(TrainerCheckpointTest, RoundTripAndByteOffsetErrors)
   version[8] = 7;
   EXPECT_NE(error(version).find("byte 8: checkpoint format version 7 is not supported"), std::string::npos);
 
-  const std::string file = testing::TempDir() + "/mcsdaCheckpointTest.dat";
+  const TemporaryFolder folder;
+  const std::string file = folder.path("mcsdaCheckpointTest.dat");
   TrainerCheckpointFile::write(file, checkpoint);
   EXPECT_EQ(TrainerCheckpointFile::encode(TrainerCheckpointFile::read(file)), bytes);
-  for(const auto& entry : std::filesystem::directory_iterator(testing::TempDir()))
+  for(const auto& entry : std::filesystem::directory_iterator(folder.root()))
     EXPECT_EQ(entry.path().filename().string().find("mcsdaCheckpointTest.dat.tmp"), std::string::npos) << "written atomically: no temporary file left";
   std::remove(file.c_str());
 }

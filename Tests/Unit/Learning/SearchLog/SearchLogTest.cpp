@@ -134,7 +134,7 @@ namespace
 
 TEST(SearchLogTest, SearchesRoundTripBetweenFramesAndEvents)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("search.log");
   const MatchLogSearch first = search(33, 5, 8, 4), second = search(66, 2, 1, 1);
   {
@@ -196,7 +196,7 @@ TEST(SearchLogTest, BytesAreAsDocumented)
 
 TEST(SearchLogTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("refused.log");
   MatchLogWriter writer(path, header(2));
   writer.write(frame(0, 2));
@@ -249,7 +249,7 @@ TEST(SearchLogTest, WriterRefusesSearchesTheFormatDoesNotDescribe)
 
 TEST(SearchLogTest, MalformedSearchPayloadsAreNamed)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("malformed.log");
   const Bytes good = searchPayload(search(0, 2, 1, 2));
   const auto message = [&](const Bytes& payload) {
@@ -278,7 +278,7 @@ TEST(SearchLogTest, MalformedSearchPayloadsAreNamed)
 
 TEST(SearchLogTest, LogInfoCountsTheSearches)
 {
-  const MatchLogFiles files;
+  const TemporaryFolder files;
   const std::string path = files.path("info.log");
   writeBytes(path, logWith(makeRecord(SearchRecordPayload::type, searchPayload(search(1250, 5, 8, 4))) + makeRecord(SearchRecordPayload::type, searchPayload(search(1750, 3, 8, 4)))));
   std::string out, err;
