@@ -9,7 +9,7 @@
 #include "Learning/SearchLog/SearchLog.h"
 #include "Learning/SearchLog/SearchSummary.h"
 #include "Simulation/Match/MatchLogError.h"
-#include "Unit/Match/MatchLogTestSupport.h"
+#include "Unit/Simulation/Match/MatchLogTestSupport.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <limits>

@@ -1,0 +1,93 @@
+/**
+ * @file MCSDADefenderCardTest.cpp
+ *
+ * Tests of the MCSDA defender on the shipped configuration (scenario MCSDA, the starting
+ * policy): the card plays for the defender in PLAYING, executes the policy's action along the
+ * field axes while facing the ball, keeps it for a decision period, clears a close ball, and the
+ * one-line deck change is all that separates the scenarios.
+ */
+
+#include "Unit/Modules/BehaviorControl/BaselineTestSupport.h"
+#include "Representations/BehaviorControl/DefenderAction.h"
+#include <gtest/gtest.h>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+  std::string readFile(const std::string& path)
+  {
+    std::ifstream stream(path);
+    std::stringstream text;
+    text << stream.rdbuf();
+    return text.str();
+  }
+}
+
+TEST(MCSDADefenderCardTest, ExecutesThePolicysActionAlongTheFieldAxes)
+{
+  BaselineRobot defender(2, "MCSDA");
+  defender.setPose(Pose2f(0.f, -2000.f, 0.f));
+  defender.seeBall(Vector2f(0.f, 2000.f)); // to the left, far: the starting policy moves left
+  defender.play();
+  EXPECT_EQ(defender.card(), "MCSDADefenderCard/followPolicy");
+  EXPECT_EQ(defender.behavior().activity, BehaviorStatus::mcsdaDefender);
+  const DefenderAction& decision = defender.robot.get<DefenderAction>("DefenderAction");
+  EXPECT_EQ(decision.chosenAction, DefenderAction::moveLeft);
+  EXPECT_EQ(decision.features.ball, Vector2f(0.f, 2000.f));
+  EXPECT_EQ(defender.motion().motion, MotionRequest::walkAtRelativeSpeed);
+  EXPECT_NEAR(defender.motion().walkSpeed.translation.x(), 0.f, 1e-4f);
+  EXPECT_NEAR(defender.motion().walkSpeed.translation.y(), 1.f, 1e-4f);
+  EXPECT_GT(defender.motion().walkSpeed.rotation, 0.f) << "turns towards the ball on its left";
+
+  // The action lasts the decision period (500 ms), then the policy decides again.
+  defender.seeBall(Vector2f(0.f, -2000.f));
+  defender.play(5);
+  EXPECT_EQ(decision.chosenAction, DefenderAction::moveLeft);
+  defender.play(12);
+  EXPECT_EQ(decision.chosenAction, DefenderAction::moveRight);
+  EXPECT_LT(defender.motion().walkSpeed.translation.y(), 0.f);
+}
+
+TEST(MCSDADefenderCardTest, MovesInFieldDirectionsWhateverItFaces)
+{
+  BaselineRobot defender(2, "MCSDA");
+  defender.setPose(Pose2f(pi_2, -2000.f, 0.f)); // facing left
+  defender.seeBall(Vector2f(-3200.f, 0.f)); // deep in the own half: fall back (moveDown, -x)
+  defender.play();
+  EXPECT_EQ(defender.robot.get<DefenderAction>("DefenderAction").chosenAction, DefenderAction::moveDown);
+  // -x in the field is +y relative to a robot that faces +y.
+  EXPECT_NEAR(defender.motion().walkSpeed.translation.x(), 0.f, 1e-4f);
+  EXPECT_NEAR(defender.motion().walkSpeed.translation.y(), 1.f, 1e-4f);
+}
+
+TEST(MCSDADefenderCardTest, ClearsACloseBallAndOnlyPlaysForTheDefender)
+{
+  BaselineRobot defender(2, "MCSDA");
+  defender.setPose(Pose2f(0.f, -2000.f, 0.f));
+  defender.seeBall(Vector2f(-1700.f, 100.f));
+  defender.play();
+  EXPECT_EQ(defender.card(), "MCSDADefenderCard/clearBall");
+  EXPECT_EQ(defender.motion().motion, MotionRequest::walkToBallAndKick);
+  defender.seeBall(Vector2f(0.f, 2000.f));
+  defender.play();
+  EXPECT_EQ(defender.card(), "MCSDADefenderCard/followPolicy");
+
+  BaselineRobot other(4, "MCSDA");
+  other.setPose(Pose2f(0.f, -2000.f, 0.f));
+  other.seeBall(Vector2f(0.f, 2000.f));
+  other.play();
+  EXPECT_EQ(other.card().rfind("MCSDADefenderCard", 0), std::string::npos) << other.card();
+}
+
+TEST(MCSDADefenderCardTest, TheScenarioIsTheDefaultDeckWithTheDefenderCardReplaced)
+{
+  const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config/Scenarios/";
+  std::string baseline = readFile(config + "Default/BehaviorControl/gameplayCard.cfg");
+  std::string mcsda = readFile(config + "MCSDA/BehaviorControl/gameplayCard.cfg");
+  auto decks = [](const std::string& text) { return text.substr(text.find("ownKickoff")); };
+  std::string replaced = decks(baseline);
+  for(std::size_t at = replaced.find("BaselineDefenderCard"); at != std::string::npos; at = replaced.find("BaselineDefenderCard"))
+    replaced.replace(at, std::string("BaselineDefenderCard").size(), "MCSDADefenderCard");
+  EXPECT_EQ(decks(mcsda), replaced);
+}
