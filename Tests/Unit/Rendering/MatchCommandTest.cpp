@@ -5,7 +5,7 @@
  * schema; usage errors and unknown scenarios.
  */
 
-#include "Unit/Apps/JsonSchemaCheck.h"
+#include "Unit/Apps/Commands/JsonSchemaCheck.h"
 #include "Unit/CommandTestSupport.h"
 #include <gtest/gtest.h>
 

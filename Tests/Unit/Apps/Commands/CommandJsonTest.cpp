@@ -6,8 +6,8 @@
  * Tests/Unit/Rendering/MatchCommandTest.cpp, with the rendering commands.)
  */
 
-#include "Unit/Apps/CommandTestFolder.h"
-#include "Unit/Apps/JsonSchemaCheck.h"
+#include "Unit/TemporaryFolder.h"
+#include "Unit/Apps/Commands/JsonSchemaCheck.h"
 #include "Unit/CommandTestSupport.h"
 #include "Unit/Learning/SyntheticSamples.h"
 #include "Learning/Dataset/DefenderDataset.h"
@@ -30,7 +30,7 @@ namespace
     EXPECT_EQ(JsonSchemaCheck::check(out, schema), "") << out;
   }
 
-  std::string writeSamples(const CommandTestFolder& folder, std::size_t count)
+  std::string writeSamples(const TemporaryFolder& folder, std::size_t count)
   {
     const std::string file = folder.path("samples.dat");
     DefenderDataset::write(file, syntheticSamples(count, 7));
@@ -58,13 +58,13 @@ TEST(CommandJsonTest, Scenarios)
 
 TEST(CommandJsonTest, PolicyInfoWithADataset)
 {
-  const CommandTestFolder folder;
+  const TemporaryFolder folder;
   expectJson("policy", {"info", policy, "--dataset", writeSamples(folder, 50)}, "policy-info");
 }
 
 TEST(CommandJsonTest, LearnAndCompare)
 {
-  const CommandTestFolder folder;
+  const TemporaryFolder folder;
   const std::string samples = writeSamples(folder, 200);
   expectJson("learn", {samples, "--out", folder.path("policy.cfg")}, "learn");
   expectJson("learn", {samples, "--compare", "--folds", "2"}, "learn-compare");
@@ -72,7 +72,7 @@ TEST(CommandJsonTest, LearnAndCompare)
 
 TEST(CommandJsonTest, LogInfo)
 {
-  const CommandTestFolder folder;
+  const TemporaryFolder folder;
   MatchSetup setup;
   setup.scene = config + "/Scenes/Game5vs5.ros2";
   setup.configDirectory = config;
@@ -87,7 +87,7 @@ TEST(CommandJsonTest, LogInfo)
 
 TEST(CommandJsonTest, CollectWritesTheFileAndTheText)
 {
-  const CommandTestFolder folder;
+  const TemporaryFolder folder;
   std::string out, err;
   ASSERT_EQ(runCommand("collect", {"--matches", "1", "--duration", "10", "--out", folder.path("demos.dat"), "--json", folder.path("collect.json"), "--config", config}, out, err), 0) << err;
   EXPECT_NE(out.find("recogniser accuracy against ground truth"), std::string::npos) << out;
@@ -95,7 +95,7 @@ TEST(CommandJsonTest, CollectWritesTheFileAndTheText)
   ASSERT_TRUE(File::readText(folder.path("collect.json"), json));
   EXPECT_EQ(JsonSchemaCheck::check(json, "collect"), "");
   EXPECT_FALSE(std::filesystem::exists(folder.path("-")));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.folder), std::filesystem::directory_iterator()), 2) << "a temporary file is left";
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder.root()), std::filesystem::directory_iterator()), 2) << "a temporary file is left";
 }
 
 TEST(CommandJsonTest, Evaluate)
@@ -105,7 +105,7 @@ TEST(CommandJsonTest, Evaluate)
 
 TEST(CommandJsonTest, TrainWithItsIterations)
 {
-  const CommandTestFolder folder;
+  const TemporaryFolder folder;
   std::string out, err;
   const std::vector<std::string> arguments = {"--demonstrations", writeSamples(folder, 100), "--work", folder.path("work"), "--policies", folder.path("work"), "--save", "0",
     "--iterations", "2", "--simulations", "1", "--steps", "2", "--config", config, "--quiet", "--json", "-"};

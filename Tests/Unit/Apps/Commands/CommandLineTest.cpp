@@ -6,7 +6,7 @@
  * progress line into a file.
  */
 
-#include "Unit/Apps/CommandTestFolder.h"
+#include "Unit/TemporaryFolder.h"
 #include "Unit/CommandTestSupport.h"
 #include <gtest/gtest.h>
 
@@ -97,7 +97,7 @@ TEST(CommandLineTest, ScenariosListsOneLineEach)
 TEST(CommandLineTest, NoProgressLineIntoAFile)
 {
   // Captured, stderr is a file: the progress line must not be drawn there.
-  const CommandTestFolder folder;
+  const TemporaryFolder folder;
   std::string out, err;
   ASSERT_EQ(runCommand("collect", {"--matches", "2", "--duration", "4", "--out", folder.path("demos.dat"), "--config", config}, out, err), 0) << err;
   EXPECT_EQ(err, "");
