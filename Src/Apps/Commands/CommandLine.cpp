@@ -20,28 +20,28 @@ namespace
   const char* const exitCodes = "Exit codes: 0 done, 1 failed, 2 bad usage or bad input (with file:line or byte-offset messages),\n"
                                 "130 interrupted (Ctrl-C).\n";
 
-  /** The innermost command parsed so far. */
-  const CLI::App& deepest(const CLI::App& app)
+  /** The commands parsed so far, outermost first: mcsda, log, info. */
+  std::vector<const CLI::App*> parsedCommands(const CLI::App& app)
   {
-    return app.get_subcommands().empty() ? app : deepest(*app.get_subcommands().front());
+    std::vector<const CLI::App*> parsed = {&app};
+    while(!parsed.back()->get_subcommands().empty())
+      parsed.push_back(parsed.back()->get_subcommands().front());
+    return parsed;
   }
 
   /** "mcsda match", "mcsda log info": the commands parsed so far. */
   std::string commandPath(const CLI::App& app)
   {
-    std::string path = app.get_name();
-    for(const CLI::App* current = &app; !current->get_subcommands().empty();)
-    {
-      current = current->get_subcommands().front();
-      path += " " + current->get_name();
-    }
+    std::string path;
+    for(const CLI::App* parsed : parsedCommands(app))
+      path += (path.empty() ? "" : " ") + parsed->get_name();
     return path;
   }
 
   /** CLI11's message, or for a command without its sub-command the ones there are. */
   std::string usageMessage(const CLI::App& app, const CLI::ParseError& error)
   {
-    const CLI::App& parsed = deepest(app);
+    const CLI::App& parsed = *parsedCommands(app).back();
     if(parsed.get_require_subcommand_min() == 0)
       return error.what();
     const std::vector<const CLI::App*> choices = parsed.get_subcommands([](const CLI::App*) { return true; });
@@ -56,7 +56,7 @@ namespace
   /** "unknown option --x" or "unexpected argument y" for what the parsed commands left over, "" if nothing. */
   std::string unexpected(const CLI::App& app)
   {
-    for(const CLI::App* parsed = &app; parsed; parsed = parsed->get_subcommands().empty() ? nullptr : parsed->get_subcommands().front())
+    for(const CLI::App* parsed : parsedCommands(app))
     {
       const std::vector<std::string> extras = parsed->remaining();
       const auto option = std::find_if(extras.begin(), extras.end(), [](const std::string& extra) { return extra.rfind("-", 0) == 0; });

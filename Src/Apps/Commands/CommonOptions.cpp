@@ -3,12 +3,12 @@
  */
 
 #include "CommonOptions.h"
+#include "Platform/File.h"
 #include "Scenarios.h"
 #include "Simulation/Match/Match.h"
 #include <iostream>
 #include <cmath>
 #include <cstdio>
-#include <sys/stat.h>
 
 namespace
 {
@@ -59,8 +59,7 @@ std::string CommonOptions::configDirectory(const std::string& given)
 {
   if(!given.empty())
     return given;
-  struct stat info;
-  if(stat("Config/settings.cfg", &info) == 0)
+  if(File::exists("Config/settings.cfg"))
     return "Config";
   return std::string(MCSDA_SOURCE_DIR) + "/Config";
 }

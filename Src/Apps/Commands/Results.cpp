@@ -63,6 +63,14 @@ std::string Figures::count(long long n, const std::string& singular, const std::
   return std::to_string(n) + " " + (n == 1 ? singular : plural);
 }
 
+std::string Figures::list(const std::vector<std::string>& names)
+{
+  std::string list;
+  for(const std::string& name : names)
+    list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 std::string Figures::seconds(double value)
 {
   return significant(value) + " s";

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 class Results
 {
@@ -41,6 +42,9 @@ namespace Figures
 
   /** "758×", "2.03×": a factor with three significant digits. */
   std::string times(double factor);
+
+  /** "a, b, c": names as one line. */
+  std::string list(const std::vector<std::string>& names);
 
   /** A printf format applied, as a string. */
   std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));

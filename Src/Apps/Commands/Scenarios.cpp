@@ -3,6 +3,7 @@
  */
 
 #include "Scenarios.h"
+#include "Results.h"
 #include <algorithm>
 #include <filesystem>
 
@@ -22,11 +23,6 @@ std::string Scenarios::unknown(const std::string& configDirectory, const std::ve
   const std::vector<std::string> there = all(configDirectory);
   for(const std::string& scenario : scenarios)
     if(std::find(there.begin(), there.end(), scenario) == there.end())
-    {
-      std::string list;
-      for(const std::string& name : there)
-        list += (list.empty() ? "" : ", ") + name;
-      return "no scenario '" + scenario + "' in " + configDirectory + "/Scenarios (there are: " + (list.empty() ? "none" : list) + ")";
-    }
+      return "no scenario '" + scenario + "' in " + configDirectory + "/Scenarios (there are: " + (there.empty() ? "none" : Figures::list(there)) + ")";
   return "";
 }

@@ -39,13 +39,10 @@ namespace
     for(const std::string& scenario : Scenarios::all(configDirectory))
     {
       const std::vector<std::string> own = files(configDirectory + "/Scenarios/" + scenario);
-      std::string list;
-      for(const std::string& file : own)
-        list += (list.empty() ? "" : ", ") + file;
       if(scenario == "Default")
         results.text() << scenario << ": " << Figures::count(static_cast<long long>(own.size()), "file", "files") << ", the base of every scenario\n";
       else
-        results.text() << scenario << ": " << Figures::count(static_cast<long long>(own.size()), "file", "files") << " instead of Default's (" << list << ")\n";
+        results.text() << scenario << ": " << Figures::count(static_cast<long long>(own.size()), "file", "files") << " instead of Default's (" << Figures::list(own) << ")\n";
       json.push_back({{"name", scenario}, {"files", own}});
     }
     results.write({{"configDirectory", configDirectory}, {"scenarios", json}});

@@ -45,14 +45,6 @@ namespace
     bool fresh = false, quiet = false;
   };
 
-  std::string backendNames()
-  {
-    std::string names;
-    for(const std::string& name : RolloutBackends::names())
-      names += (names.empty() ? "" : ", ") + name;
-    return names;
-  }
-
   std::string policyName(int iteration)
   {
     return iteration == 0 ? std::string("mcsdaImitation.cfg") : "mcsdaIteration" + std::to_string(iteration) + ".cfg";
@@ -78,7 +70,7 @@ namespace
       parameters.backend = options.backend;
     if(!RolloutBackends::exists(parameters.backend))
     {
-      std::cerr << "mcsda train: unknown rollout back-end '" << parameters.backend << "' (there are: " << backendNames() << ")\n";
+      std::cerr << "mcsda train: unknown rollout back-end '" << parameters.backend << "' (there are: " << RolloutBackends::listed() << ")\n";
       return false;
     }
     if(parameters.iterations < 0 || parameters.simulations < 1 || parameters.horizon < 1 || parameters.rollInSteps < 1)
@@ -268,8 +260,8 @@ namespace
     app.add_option("--simulations", options->simulations, "K, rollouts per action (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("K");
     app.add_option("--horizon", options->horizon, "H, decision steps per rollout (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("H");
     app.add_option("--steps", options->steps, "T, decision steps per roll-in (default mcsda.cfg's)")->check(CommonOptions::range(1, 100000))->type_name("T");
-    app.add_option("--backend", options->backend, "rollout back-end: " + backendNames() + " (default mcsda.cfg's)")
-      ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, "a rollout back-end (" + backendNames() + ")"))
+    app.add_option("--backend", options->backend, "rollout back-end: " + RolloutBackends::listed() + " (default mcsda.cfg's)")
+      ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, "a rollout back-end (" + RolloutBackends::listed() + ")"))
       ->type_name("NAME");
     CommonOptions::addSeed(app, options->seed);
     CommonOptions::addThreads(app, options->threads);

@@ -3,7 +3,7 @@
  */
 
 #include "DemonstrationCollector.h"
-#include "Modules/BehaviorControl/DefenderActionProvider/DefenderActionProvider.h"
+#include "Learning/Training/MCSDAParametersFile.h"
 #include "Modules/BehaviorControl/OpponentDefenderObserver/OpponentDefenderObserver.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Global.h"
@@ -57,9 +57,7 @@ DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : 
   standSpeed = parameters.standSpeed;
   actionMapping = parameters.actionMapping;
   // Demonstrations are cut into the defender's decision periods (DefenderAction::decisionPeriod).
-  DefenderActionProviderModule::Parameters provider;
-  loadModuleParameters(provider, "DefenderActionProvider", nullptr);
-  decisionPeriod = std::max(1, provider.decisionPeriod);
+  decisionPeriod = readDecisionPeriod();
   obstacleRange = model.perception.oracle ? std::numeric_limits<float>::max() : model.perception.obstacleMaxDistance;
 }
 

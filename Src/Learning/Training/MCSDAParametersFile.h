@@ -18,5 +18,8 @@
 /** False if `file` cannot be read; throws ConfigError for bad content or a missing defender file. */
 bool readMCSDAParameters(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters);
 
+/** DefenderActionProvider's decisionPeriod on the current robot's search path (ConfigError if < 1 ms). */
+int readDecisionPeriod();
+
 /** Reads again what the defender decides, for the scenario now in parameters.learnerScenario (after it was changed). */
 void readDefenderParameters(const std::string& configDirectory, MCSDAParameters& parameters);

@@ -35,6 +35,14 @@ std::vector<std::string> RolloutBackends::names()
   return result;
 }
 
+std::string RolloutBackends::listed()
+{
+  std::string list;
+  for(const std::string& name : names())
+    list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 std::string RolloutBackends::summary(const std::string& name)
 {
   const auto entry = registry().find(name);
@@ -55,12 +63,7 @@ std::unique_ptr<RolloutBackend> RolloutBackends::create(const std::string& name,
 {
   const auto entry = registry().find(name);
   if(entry == registry().end())
-  {
-    std::string known;
-    for(const std::string& other : names())
-      known += (known.empty() ? "" : ", ") + other;
-    throw std::invalid_argument("unknown rollout back-end '" + name + "' (there are: " + known + ")");
-  }
+    throw std::invalid_argument("unknown rollout back-end '" + name + "' (there are: " + listed() + ")");
   const std::string file = parametersFile(rolloutsDirectory, name);
   std::string text;
   if(!File::readText(file, text))

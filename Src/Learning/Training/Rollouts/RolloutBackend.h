@@ -54,6 +54,9 @@ namespace RolloutBackends
   /** The registered names, in alphabetical order. */
   std::vector<std::string> names();
 
+  /** The names as one line for messages and --help: "fullSimulator, simplified". */
+  std::string listed();
+
   /** The one-line summary of a back-end ("" if there is none of that name). */
   std::string summary(const std::string& name);
 
