@@ -7,8 +7,44 @@
 #include "Platform/File.h"
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
-#include "Tools/Streams/InStreams.h"
+#include "Learning/Classifiers/PolicyLearner.h"
+#include "Learning/Training/Rollouts/RolloutBackend.h"
+#include "Simulation/World/SimParameters.h"
+#include "Tools/Streams/ParameterRules.h"
 #include <filesystem>
+
+namespace
+{
+  /** The names of the classifiers the trainer can export every iteration. */
+  std::vector<std::string> exportableClassifiers()
+  {
+    std::vector<std::string> names;
+    for(ClassifierKind kind : {ClassifierKind::decisionTree, ClassifierKind::randomForest, ClassifierKind::kNearest, ClassifierKind::mlp})
+      if(isExportable(kind))
+        names.push_back(classifierName(kind));
+    return names;
+  }
+
+  /** The ranges of mcsda.cfg's values. */
+  void checkRules(ParameterRules& rules, const MCSDAParameters& parameters)
+  {
+    rules.nonNegative("iterations", parameters.iterations);
+    rules.nonNegative("demonstrations", parameters.demonstrations);
+    rules.atLeast("simulations", parameters.simulations, 1);
+    rules.atLeast("horizon", parameters.horizon, 1);
+    rules.atLeast("rollInSteps", parameters.rollInSteps, 1);
+    rules.nonNegative("actionSubsample", parameters.actionSubsample);
+    rules.oneOf("backend", parameters.backend, RolloutBackends::names());
+    rules.within("maxWarmUp", parameters.maxWarmUp, 0, SimParameterRules::maxDuration);
+    rules.within("maxRollInTime", parameters.maxRollInTime, 1, SimParameterRules::maxDuration);
+    rules.nonNegative("ballPositionNoise", parameters.ballPositionNoise);
+    rules.nonNegative("ballVelocityNoise", parameters.ballVelocityNoise);
+    rules.oneOf("classifier", parameters.classifier, exportableClassifiers());
+    rules.atLeast("trees", parameters.trees, 1);
+    rules.atLeast("maxDepth", parameters.maxDepth, 1);
+    rules.atLeast("minSampleCount", parameters.minSampleCount, 1);
+  }
+}
 
 bool readMCSDAParameters(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters)
 {
@@ -16,6 +52,9 @@ bool readMCSDAParameters(const std::string& configDirectory, const std::string& 
   if(!stream.exists())
     return false;
   stream >> parameters;
+  ParameterRules rules(stream);
+  checkRules(rules, parameters);
+  rules.check();
   parameters.rolloutsDirectory = (std::filesystem::path(file).parent_path() / "Rollouts").string();
   readDefenderParameters(configDirectory, parameters);
   return true;
@@ -36,13 +75,24 @@ void readDefenderParameters(const std::string& configDirectory, MCSDAParameters&
   if(!stream.select("motion"))
     throw ConfigError(path + ": has no attribute 'motion'");
   stream >> parameters.motion; // a record: its errors are thrown at its end
+  ParameterRules rules(stream);
+  for(const DefenderMotion::ParameterProblem& problem : DefenderMotion::parameterProblems(parameters.motion))
+    rules.broken("motion." + problem.attribute, problem.value, problem.rule);
+  rules.check();
 }
 
 int readDecisionPeriod()
 {
+  const std::string file = "defenderActionProvider.cfg";
+  const std::string path = File::findConfigFile(file);
+  if(path.empty())
+    throw ConfigError(file + ": parameter file of DefenderActionProvider not found on the configuration search path");
   DefenderActionProviderModule::Parameters provider;
-  loadModuleParameters(provider, "DefenderActionProvider", nullptr);
-  if(provider.decisionPeriod < 1)
-    throw ConfigError(File::findConfigFile("defenderActionProvider.cfg") + ": decisionPeriod must be >= 1 ms");
+  InMapFile stream(path);
+  stream >> provider;
+  ParameterRules rules(stream);
+  rules.within("decisionPeriod", provider.decisionPeriod, DefenderActionProvider::minDecisionPeriod, DefenderActionProvider::maxDecisionPeriod);
+  rules.nonNegative("ballSeenTimeout", provider.ballSeenTimeout);
+  rules.check();
   return provider.decisionPeriod;
 }

@@ -7,7 +7,8 @@
  * search path: decisionPeriod from defenderActionProvider.cfg (DefenderActionProvider's
  * parameters), motion from
  * BehaviorControl/mcsdaDefenderCard.cfg. The back-ends' files are looked for in Rollouts/ next
- * to mcsda.cfg.
+ * to mcsda.cfg. Every value's range is checked here (ParameterRules), so that every reader of
+ * mcsda.cfg (train, match --search) accepts the same files.
  */
 
 #pragma once
@@ -18,7 +19,7 @@
 /** False if `file` cannot be read; throws ConfigError for bad content or a missing defender file. */
 bool readMCSDAParameters(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters);
 
-/** DefenderActionProvider's decisionPeriod on the current robot's search path (ConfigError if < 1 ms). */
+/** DefenderActionProvider's decisionPeriod on the current robot's search path (a file:line ConfigError if out of its range). */
 int readDecisionPeriod();
 
 /** Reads again what the defender decides, for the scenario now in parameters.learnerScenario (after it was changed). */

@@ -7,7 +7,7 @@
 #include "FieldDimensions.h"
 #include "Platform/File.h"
 #include "Tools/Math/Constants.h"
-#include "Tools/Streams/InStreams.h"
+#include "Tools/Streams/ParameterRules.h"
 #include <cmath>
 
 void FieldDimensions::LinesTable::push(const Pose2f& p, float l, bool isPartOfCircle)
@@ -49,6 +49,26 @@ void FieldDimensions::load()
   if(!stream.exists())
     throw ConfigError(path + ": cannot be opened");
   stream >> *this;
+  ParameterRules rules(stream);
+  rules.positive("xPosOpponentGroundLine", xPosOpponentGroundLine);
+  rules.positive("yPosLeftSideline", yPosLeftSideline);
+  if(!(xPosOwnGroundLine < 0.f))
+    rules.broken("xPosOwnGroundLine", xPosOwnGroundLine, "< 0");
+  if(!(yPosRightSideline < 0.f))
+    rules.broken("yPosRightSideline", yPosRightSideline, "< 0");
+  rules.atLeast("xPosOpponentFieldBorder", xPosOpponentFieldBorder, xPosOpponentGroundLine);
+  rules.atLeast("yPosLeftFieldBorder", yPosLeftFieldBorder, yPosLeftSideline);
+  if(!(xPosOwnFieldBorder <= xPosOwnGroundLine))
+    rules.broken("xPosOwnFieldBorder", xPosOwnFieldBorder, "<= xPosOwnGroundLine (" + ParameterRules::format(xPosOwnGroundLine) + ")");
+  if(!(yPosRightFieldBorder <= yPosRightSideline))
+    rules.broken("yPosRightFieldBorder", yPosRightFieldBorder, "<= yPosRightSideline (" + ParameterRules::format(yPosRightSideline) + ")");
+  rules.positive("fieldLinesWidth", fieldLinesWidth);
+  rules.positive("centerCircleRadius", centerCircleRadius);
+  rules.nonNegative("goalPostRadius", goalPostRadius);
+  rules.nonNegative("crossBarRadius", crossBarRadius);
+  rules.positive("goalHeight", goalHeight);
+  rules.nonNegative("penaltyMarkSize", penaltyMarkSize);
+  rules.check();
 }
 
 float FieldDimensions::clipToCarpet(Vector2f& v) const

@@ -4,21 +4,26 @@
 
 #include "SimModel.h"
 #include "Platform/File.h"
+#include "Representations/Configuration/BallSpecificationFile.h"
 #include "Simulation/Scene/SceneModel.h"
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
 #include "Tools/Streams/InStreams.h"
+#include "Tools/Streams/ParameterRules.h"
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-void loadSimParameters(Streamable& parameters, const std::string& configDirectory, const std::string& fileName)
+void loadSimParameters(Streamable& parameters, const std::string& configDirectory, const std::string& fileName, const std::function<void(ParameterRules&)>& checkRules)
 {
   const std::string path = configDirectory + "/Simulation/" + fileName;
   if(!File::exists(path))
     throw ConfigError(path + ": cannot read the simulation parameters");
   InMapFile stream(path);
   stream >> parameters;
+  ParameterRules rules(stream);
+  checkRules(rules);
+  rules.check();
 }
 
 int SimModel::teamSize(int team) const
@@ -46,23 +51,15 @@ SimModel SimModel::build(const SceneModel& scene, const std::string& configDirec
     Settings settings;
     Global::Scope scope(settings, configDirectory);
     model.field.load();
-    const std::string ballPath = File::findConfigFile("ballSpecification.cfg");
-    if(ballPath.empty())
-      throw ConfigError(configDirectory + ": ballSpecification.cfg not found on the search path");
-    InMapFile stream(ballPath);
-    stream >> model.ballSpecification;
+    loadBallSpecification(model.ballSpecification);
   }
-  loadSimParameters(model.robot, configDirectory, "robot.cfg");
-  loadSimParameters(model.referee, configDirectory, "referee.cfg");
-  loadSimParameters(model.perception, configDirectory, "perception.cfg");
-  loadSimParameters(model.match, configDirectory, "match.cfg");
-  if(model.match.stepDuration <= 0 || model.match.behaviorRate <= 0 || model.match.rewardSamplePeriod <= 0)
-    throw ConfigError(configDirectory + "/Simulation/match.cfg: stepDuration, behaviorRate and rewardSamplePeriod must be positive");
+  loadSimParameters(model.robot, configDirectory, "robot.cfg", [&model](ParameterRules& rules) { SimParameterRules::check(rules, model.robot); });
+  loadSimParameters(model.referee, configDirectory, "referee.cfg", [&model](ParameterRules& rules) { SimParameterRules::check(rules, model.referee, model.field); });
+  loadSimParameters(model.perception, configDirectory, "perception.cfg", [&model](ParameterRules& rules) { SimParameterRules::check(rules, model.perception); });
+  loadSimParameters(model.match, configDirectory, "match.cfg", [&model](ParameterRules& rules) { SimParameterRules::check(rules, model.match); });
 
   model.ballRadius = model.ballSpecification.radius;
   model.ballDeceleration = -model.ballSpecification.friction * 1000.f;
-  if(model.ballDeceleration <= 0.f)
-    throw ConfigError("ballSpecification.cfg: friction must be negative (a deceleration in m/s^2)");
   if(!scene.ball())
     throw std::runtime_error("the scene has no ball (a body in the compound 'balls')");
   model.ballMass = scene.ball()->mass * 1000.f;

@@ -15,8 +15,11 @@
 #include "SimParameters.h"
 #include "Tools/Math/Pose2f.h"
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
+
+class ParameterRules;
 
 class SceneModel;
 
@@ -64,5 +67,5 @@ struct SimModel
   static SimModel build(const SceneModel& scene, const std::string& configDirectory);
 };
 
-/** Reads one Config/Simulation file (e.g. "robot.cfg") into a streamable; throws ConfigError. */
-void loadSimParameters(Streamable& parameters, const std::string& configDirectory, const std::string& fileName);
+/** Reads one Config/Simulation file (e.g. "robot.cfg") into a streamable and checks its ranges with checkRules; throws ConfigError. */
+void loadSimParameters(Streamable& parameters, const std::string& configDirectory, const std::string& fileName, const std::function<void(ParameterRules&)>& checkRules);

@@ -4,7 +4,8 @@
  * The parameters of the simulated world, read from the .cfg files in Config/Simulation with the
  * framework's strict .cfg reading: the robots' walk and kicks (robot.cfg), the referee
  * (referee.cfg), simulated perception and team communication (perception.cfg) and the match
- * schedule (match.cfg). Units are B-Human's: mm, mm/s, ms, radians (degrees with "deg").
+ * schedule (match.cfg). Units are B-Human's: mm, mm/s, ms, radians (degrees with "deg"). The
+ * ranges of the values are the checkRules functions at the end (SimParameters.cpp).
  */
 
 #pragma once
@@ -15,6 +16,9 @@
 #include "Tools/Streams/AutoStreamable.h"
 #include "Tools/Streams/EnumIndexedArray.h"
 #include <vector>
+
+class ParameterRules;
+struct FieldDimensions;
 
 /** Walk limits as B-Human's 2019-2021 walk, with acceleration limits. */
 STREAMABLE(SimWalkParameters,
@@ -102,3 +106,16 @@ STREAMABLE(SimMatchParameters,
   (int)(1) firstTeamNumber, /**< GameController team numbers. */
   (int)(2) secondTeamNumber,
 });
+
+/** The ranges of the files' values, checked when SimModel reads them (ParameterRules.h). */
+namespace SimParameterRules
+{
+  /** The longest time any duration may be: an hour, ms. */
+  constexpr int maxDuration = 3600000;
+
+  void check(ParameterRules& rules, const SimRobotParameters& robot);
+  /** The placements must lie on the field. */
+  void check(ParameterRules& rules, const SimRefereeParameters& referee, const FieldDimensions& field);
+  void check(ParameterRules& rules, const SimPerceptionParameters& perception);
+  void check(ParameterRules& rules, const SimMatchParameters& match);
+}

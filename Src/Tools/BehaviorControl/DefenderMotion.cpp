@@ -4,7 +4,25 @@
 
 #include "DefenderMotion.h"
 #include "Tools/Math/BHMath.h"
+#include "Tools/Math/Constants.h"
 #include <cmath>
+
+std::vector<DefenderMotion::ParameterProblem> DefenderMotion::parameterProblems(const DefenderMotionParameters& parameters)
+{
+  std::vector<ParameterProblem> problems;
+  // Written as "!(inside)" so that NaN is outside every range.
+  if(!(parameters.walkSpeed > 0.f && parameters.walkSpeed <= 1.f))
+    problems.push_back({"walkSpeed", parameters.walkSpeed, "within (0, 1]"});
+  if(!(parameters.turnGain >= 0.f && std::isfinite(parameters.turnGain)))
+    problems.push_back({"turnGain", parameters.turnGain, ">= 0"});
+  if(!(parameters.feasibilityLookahead >= 0.f && std::isfinite(parameters.feasibilityLookahead)))
+    problems.push_back({"feasibilityLookahead", parameters.feasibilityLookahead, ">= 0"});
+  if(!std::isfinite(parameters.fieldMargin))
+    problems.push_back({"fieldMargin", parameters.fieldMargin, "finite"});
+  if(!(parameters.standBallAngle >= 0.f && parameters.standBallAngle <= pi))
+    problems.push_back({"standBallAngle", parameters.standBallAngle, "within [0, pi]"});
+  return problems;
+}
 
 bool DefenderMotion::isFeasible(DefenderAction::Action action, const Vector2f& positionOnField, const FieldDimensions& field, const DefenderMotionParameters& parameters)
 {

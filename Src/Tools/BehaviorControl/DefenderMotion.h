@@ -16,6 +16,8 @@
 #include "Tools/Math/Angle.h"
 #include "Tools/Math/Pose2f.h"
 #include "Tools/Streams/AutoStreamable.h"
+#include <string>
+#include <vector>
 
 STREAMABLE(DefenderMotionParameters,
 {,
@@ -35,6 +37,20 @@ struct DefenderWalk
 
 namespace DefenderMotion
 {
+  /** A parameter outside its range: its attribute in the group motion, its value and the rule it breaks. */
+  struct ParameterProblem
+  {
+    std::string attribute;
+    float value;
+    std::string rule;
+  };
+
+  /**
+   * The parameters outside their ranges, stated once for the card (which stands instead of walking
+   * with them) and the trainer (which rejects the file).
+   */
+  std::vector<ParameterProblem> parameterProblems(const DefenderMotionParameters& parameters);
+
   /** Whether the action may be taken at this position: stand always, a move if it stays on the field. */
   bool isFeasible(DefenderAction::Action action, const Vector2f& positionOnField, const FieldDimensions& field, const DefenderMotionParameters& parameters);
 

@@ -5,12 +5,14 @@
  */
 
 #include "InStreams.h"
+#include "TokenExcerpt.h"
 #include "Platform/File.h"
 #include "Tools/Math/Constants.h"
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 InMap::InMap(std::unique_ptr<SimpleMap> map)
 {
@@ -29,7 +31,7 @@ void InMap::setMap(std::unique_ptr<SimpleMap> newMap)
 
 void InMap::error(int line, const std::string& message)
 {
-  const std::string attribute = path();
+  const std::string attribute = tokenExcerpt(path());
   errors.push_back(map->fileName() + ":" + std::to_string(line) + ": " + (attribute.empty() ? "" : "attribute '" + attribute + "': ") + message);
 }
 
@@ -79,7 +81,7 @@ void InMap::endRecord()
       if(!frame.used[i])
       {
         values.push_back({nullptr, frame.record->fields[i].first});
-        errors.push_back(map->fileName() + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + path() + "'");
+        errors.push_back(map->fileName() + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + tokenExcerpt(path()) + "'");
         values.pop_back();
       }
   records.pop_back();
@@ -108,7 +110,7 @@ bool InMap::beginField(const char* name)
       return true;
     }
   values.push_back({nullptr, name});
-  errors.push_back(map->fileName() + ":" + std::to_string(frame.record->line) + ": missing attribute '" + path() + "'");
+  errors.push_back(map->fileName() + ":" + std::to_string(frame.record->line) + ": missing attribute '" + tokenExcerpt(path()) + "'");
   return false;
 }
 
@@ -155,17 +157,88 @@ const SimpleMap::Value* InMap::literal(const char* expected)
   return value;
 }
 
-bool InMap::parseNumber(const std::string& text, double& value)
+namespace
 {
-  if(text.empty())
-    return false;
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  // inf and nan are accepted because they are written (e.g. a representation's "no value yet").
-  if(end == text.c_str() + text.size() && errno != ERANGE)
-    return true;
-  return resolveSymbol(text, value);
+  /** Whether text is a decimal literal: [+-] digits [. digits] [e [+-] digits], digits on at least one side of the point. */
+  bool isDecimal(const std::string& text)
+  {
+    std::size_t i = 0;
+    auto digits = [&text, &i] {
+      const std::size_t start = i;
+      while(i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+        ++i;
+      return i - start;
+    };
+    if(i < text.size() && (text[i] == '+' || text[i] == '-'))
+      ++i;
+    std::size_t mantissa = digits();
+    if(i < text.size() && text[i] == '.')
+    {
+      ++i;
+      mantissa += digits();
+    }
+    if(mantissa == 0)
+      return false;
+    if(i < text.size() && (text[i] == 'e' || text[i] == 'E'))
+    {
+      ++i;
+      if(i < text.size() && (text[i] == '+' || text[i] == '-'))
+        ++i;
+      if(digits() == 0)
+        return false;
+    }
+    return i == text.size();
+  }
+
+  /** Whether text is what strtod reads as nan or inf (then it is a number, but not a finite one). */
+  bool isNonFinite(const std::string& text)
+  {
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    return !text.empty() && end == text.c_str() + text.size() && !std::isfinite(value);
+  }
+}
+
+InMap::Number InMap::parseNumber(const std::string& text, double& value)
+{
+  if(isDecimal(text))
+  {
+    errno = 0;
+    value = std::strtod(text.c_str(), nullptr);
+    // Every value is finite in single precision (most are floats); an underflow reads as 0 or a denormal.
+    return std::isfinite(value) && std::abs(value) <= std::numeric_limits<float>::max() ? Number::valid : Number::notFinite;
+  }
+  if(resolveSymbol(text, value))
+    return Number::valid;
+  return isNonFinite(text) ? Number::notFinite : Number::invalid;
+}
+
+const SimpleMap::Value* InMap::find(const std::string& attribute) const
+{
+  const SimpleMap::Value* value = &map->root();
+  std::size_t i = 0;
+  while(value && i < attribute.size())
+  {
+    if(attribute[i] == '[')
+    {
+      const std::size_t close = attribute.find(']', i);
+      if(close == std::string::npos || value->kind != SimpleMap::Value::array)
+        return nullptr;
+      const std::size_t index = std::strtoull(attribute.c_str() + i + 1, nullptr, 10);
+      value = index < value->elements.size() ? value->elements[index].get() : nullptr;
+      i = close + 1;
+    }
+    else
+    {
+      if(attribute[i] == '.')
+        ++i;
+      const std::size_t end = attribute.find_first_of(".[", i);
+      const std::string name = attribute.substr(i, end == std::string::npos ? std::string::npos : end - i);
+      value = value->kind == SimpleMap::Value::record ? value->find(name) : nullptr;
+      i = end == std::string::npos ? attribute.size() : end;
+    }
+  }
+  return value;
 }
 
 void InMap::readBool(bool& value)
@@ -177,7 +250,7 @@ void InMap::readBool(bool& value)
     else if(v->text == "false" || v->text == "0")
       value = false;
     else
-      error(v->line, "'" + v->text + "' is not a bool (expected true or false)");
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is not a bool (expected true or false)");
   }
 }
 
@@ -195,13 +268,13 @@ void InMap::readInteger(long long& value, long long min, long long max)
         value = static_cast<long long>(symbolic);
       else
       {
-        error(v->line, "'" + v->text + "' is not an integer");
+        error(v->line, "'" + tokenExcerpt(v->text) + "' is not an integer");
         return;
       }
     }
     else if(errno == ERANGE || result < min || result > max)
     {
-      error(v->line, "'" + v->text + "' is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
       return;
     }
     else
@@ -219,9 +292,9 @@ void InMap::readUnsigned(unsigned long long& value, unsigned long long max)
     const bool digits = !v->text.empty() && std::isdigit(static_cast<unsigned char>(v->text[0]));
     const unsigned long long result = std::strtoull(v->text.c_str(), &end, 10);
     if(!digits || end != v->text.c_str() + v->text.size())
-      error(v->line, "'" + v->text + "' is not an unsigned integer");
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is not an unsigned integer");
     else if(errno == ERANGE || result > max)
-      error(v->line, "'" + v->text + "' is out of range [0, " + std::to_string(max) + "]");
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is out of range [0, " + std::to_string(max) + "]");
     else
     {
       value = result;
@@ -234,10 +307,15 @@ void InMap::readFloat(double& value)
 {
   if(const SimpleMap::Value* v = literal("a number"))
   {
-    if(parseNumber(v->text, value))
+    double number = 0.;
+    const Number parsed = parseNumber(v->text, number);
+    if(parsed == Number::valid)
+    {
+      value = number;
       numberRead(value);
+    }
     else
-      error(v->line, "'" + v->text + "' is not a number");
+      error(v->line, "'" + tokenExcerpt(v->text) + (parsed == Number::notFinite ? "' is not a finite number" : "' is not a number"));
   }
 }
 
@@ -270,13 +348,16 @@ void InMap::readAngle(float& value)
     while(!text.empty() && (text.back() == ' ' || text.back() == '\t'))
       text.pop_back();
     double number = 0.;
-    if(parseNumber(text, number))
+    const Number parsed = parseNumber(text, number);
+    if(parsed == Number::valid)
     {
       value = static_cast<float>(number * factor);
       numberRead(value);
     }
+    else if(parsed == Number::notFinite)
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is not a finite number");
     else
-      error(v->line, "'" + v->text + "' is not an angle (a number with optional suffix deg, rad or pi)");
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is not an angle (a number with optional suffix deg, rad or pi)");
   }
 }
 
@@ -295,7 +376,7 @@ void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
     if(result < 0 && v->text == std::to_string(descriptor.names.size()))
       result = static_cast<int>(descriptor.names.size());
     if(result < 0)
-      error(v->line, "'" + v->text + "' is not a value of " + descriptor.typeName + " (expected one of: " + descriptor.listOfNames() + ")");
+      error(v->line, "'" + tokenExcerpt(v->text) + "' is not a value of " + descriptor.typeName + " (expected one of: " + descriptor.listOfNames() + ")");
     else
       value = result;
   }

@@ -4,7 +4,8 @@
  * Input streams over .cfg text: InMapFile (a file), InMapString (text in memory) and
  * InSymbolicMapFile (numbers may name earlier attributes, as fieldDimensions.cfg does).
  * Reading is strict: a missing or unknown attribute, a value of the wrong type, an unknown enum
- * name or a number out of range is an error. All errors of one read are collected, and the read
+ * name or a number out of range is an error. Numbers are decimal literals (no hexadecimal, nan or
+ * inf) and finite in single precision (magnitude at most 3.4e38). All errors of one read are collected, and the read
  * throws a ConfigError whose text has one "file:line: message" line per error.
  */
 
@@ -30,6 +31,15 @@ public:
    * parameter group with it.
    */
   bool select(const char* name);
+
+  /** The file's name as errors give it. */
+  const std::string& fileName() const { return map->fileName(); }
+
+  /**
+   * The value at `attribute`, a path from the file's top level as errors write it ("walk.maxTurn",
+   * "placements[2].x"); nullptr if there is none.
+   */
+  const SimpleMap::Value* find(const std::string& attribute) const;
 
   void beginRecord() override;
   void endRecord() override;
@@ -57,8 +67,14 @@ protected:
   const SimpleMap::Value* literal(const char* expected);
   void error(int line, const std::string& message);
   std::string path() const;
-  /** Parses a number, or resolves it as a symbol. */
-  bool parseNumber(const std::string& text, double& value);
+  enum class Number
+  {
+    valid,
+    notFinite, /**< nan, inf or too large for a float */
+    invalid,
+  };
+  /** Parses a decimal number, or resolves it as a symbol. */
+  Number parseNumber(const std::string& text, double& value);
   /** A subclass may give names to numbers. */
   virtual bool resolveSymbol(const std::string&, double&) { return false; }
   /** Called with every number read. */

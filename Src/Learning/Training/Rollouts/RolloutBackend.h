@@ -16,7 +16,7 @@
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/SimRandom.h"
 #include "Tools/BehaviorControl/DefenderMotion.h"
-#include "Tools/Streams/InStreams.h"
+#include "Tools/Streams/ParameterRules.h"
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,12 +84,19 @@ namespace RolloutBackends
 
 namespace RolloutBackends
 {
-  /** Reads a back-end's parameters strictly from its file's text. */
+  /**
+   * Reads a back-end's parameters strictly from its file's text and checks their ranges with
+   * checkRules(ParameterRules&, const Parameters&), which each back-end defines before its
+   * registration.
+   */
   template<typename Parameters> Parameters readParameters(const std::string& text, const std::string& fileName)
   {
     Parameters parameters;
     InMapString stream(text, fileName);
     stream >> parameters;
+    ParameterRules rules(stream);
+    checkRules(rules, parameters);
+    rules.check();
     return parameters;
   }
 }

@@ -39,6 +39,13 @@ class DefenderActionProvider : public DefenderActionProviderBase
   void update(DefenderAction& theDefenderAction) override;
 
 public:
+  /** The range of decisionPeriod (ms), stated once for the module and the trainer. */
+  static constexpr int minDecisionPeriod = 1;
+  static constexpr int maxDecisionPeriod = 60000;
+
+  /** A decisionPeriod or ballSeenTimeout out of range is reported and clipped into it. */
+  DefenderActionProvider();
+
   /** The features of the current situation. */
   static DefenderFeatures features(const RobotPose& robotPose, const FieldBall& fieldBall, const BallModel& ballModel, bool useOwnBall);
 };

@@ -5,17 +5,12 @@
  */
 
 #include "ConfigurationDataProvider.h"
-#include "Platform/File.h"
-#include "Tools/Streams/InStreams.h"
+#include "Representations/Configuration/BallSpecificationFile.h"
 
 MAKE_MODULE(ConfigurationDataProvider, infrastructure);
 
 ConfigurationDataProvider::ConfigurationDataProvider()
 {
   fieldDimensions.load();
-  const std::string path = File::findConfigFile("ballSpecification.cfg");
-  if(path.empty())
-    throw ConfigError("ballSpecification.cfg: not found on the configuration search path");
-  InMapFile stream(path);
-  stream >> ballSpecification;
+  loadBallSpecification(ballSpecification);
 }

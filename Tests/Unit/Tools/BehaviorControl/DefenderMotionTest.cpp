@@ -83,3 +83,24 @@ TEST(DefenderMotionTest, TheCardAndAFullSimulatorRolloutWalkTheSameWayForTheSame
   EXPECT_GE(actionsSeen.size(), 3u) << "several actions compared";
   EXPECT_GT(standing, 0) << "standing compared too";
 }
+
+TEST(DefenderMotionTest, ParameterProblemsNameEachValueOutOfItsRange)
+{
+  DefenderMotionParameters parameters;
+  parameters.walkSpeed = 1.f;
+  parameters.turnGain = 1.5f;
+  parameters.feasibilityLookahead = 300.f;
+  parameters.fieldMargin = 0.f;
+  parameters.standBallAngle = 10_deg;
+  EXPECT_TRUE(DefenderMotion::parameterProblems(parameters).empty());
+  parameters.walkSpeed = std::numeric_limits<float>::quiet_NaN();
+  parameters.turnGain = -1.f;
+  parameters.fieldMargin = std::numeric_limits<float>::infinity();
+  const std::vector<DefenderMotion::ParameterProblem> problems = DefenderMotion::parameterProblems(parameters);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems[0].attribute, "walkSpeed");
+  EXPECT_EQ(problems[0].rule, "within (0, 1]");
+  EXPECT_EQ(problems[1].attribute, "turnGain");
+  EXPECT_EQ(problems[1].rule, ">= 0");
+  EXPECT_EQ(problems[2].attribute, "fieldMargin");
+}

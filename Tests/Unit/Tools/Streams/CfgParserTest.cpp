@@ -664,18 +664,12 @@ TEST(CfgParserTest, SymbolsAreNotResolvedByPlainStreams)
   EXPECT_TRUE(startsWith(message, "test.cfg:2: attribute 'y': '-x' is not a number")) << message;
 }
 
-TEST(CfgParserTest, InfiniteAndNanFloatsRoundTrip)
+TEST(CfgParserTest, InfiniteAndNanFloatsAreNotRead)
 {
+  // Written values of a finite parameter are finite; on reading, nan and inf are errors.
   TestFwCfgInfinite value;
-  value.big = std::numeric_limits<float>::infinity();
-  value.small = -std::numeric_limits<float>::infinity();
-  value.unknown = std::numeric_limits<float>::quiet_NaN();
-  OutMapString out;
-  out << value;
-  InMapString in(out.text(), "inf.cfg");
-  TestFwCfgInfinite copy;
-  in >> copy;
-  EXPECT_EQ(copy.big, std::numeric_limits<float>::infinity());
-  EXPECT_EQ(copy.small, -std::numeric_limits<float>::infinity());
-  EXPECT_TRUE(std::isnan(copy.unknown));
+  EXPECT_EQ(errorOf<ConfigError>([&] { readCfg("big = inf;\nsmall = -inf;\nunknown = nan;", value, "inf.cfg"); }),
+    "inf.cfg:1: attribute 'big': 'inf' is not a finite number\n"
+    "inf.cfg:2: attribute 'small': '-inf' is not a finite number\n"
+    "inf.cfg:3: attribute 'unknown': 'nan' is not a finite number");
 }

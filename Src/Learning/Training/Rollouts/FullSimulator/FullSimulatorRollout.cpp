@@ -8,6 +8,9 @@
 #include "Simulation/World/SimWorld.h"
 #include <algorithm>
 
+/** Rollouts/fullSimulator.cfg has only a bool: no ranges. */
+static void checkRules(ParameterRules&, const FullSimulatorParameters&) {}
+
 MCSDA_ROLLOUT_BACKEND(FullSimulatorRollout, FullSimulatorParameters, "fullSimulator", "a copy of the match's world in the match simulator; the other robots keep their last commands");
 
 FullSimulatorRollout::FullSimulatorRollout(const RolloutSettings& settings, const FullSimulatorParameters& parameters) : settings(settings), model(*settings.model), parameters(parameters) {}

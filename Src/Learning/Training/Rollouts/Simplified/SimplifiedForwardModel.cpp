@@ -7,6 +7,23 @@
 #include <algorithm>
 #include <cmath>
 
+/** The ranges of Rollouts/simplified.cfg's values. */
+static void checkRules(ParameterRules& rules, const SimplifiedModelParameters& parameters)
+{
+  rules.within("stepDuration", parameters.stepDuration, 1, 10000);
+  rules.nonNegative("learnerSpeed", parameters.learnerSpeed);
+  rules.nonNegative("learnerSpeedNoise", parameters.learnerSpeedNoise);
+  rules.nonNegative("learnerDriftNoise", parameters.learnerDriftNoise);
+  rules.nonNegative("interceptionDistance", parameters.interceptionDistance);
+  rules.nonNegative("opponentSpeed", parameters.opponentSpeed);
+  rules.nonNegative("opponentReach", parameters.opponentReach);
+  rules.nonNegative("kickDistance", parameters.kickDistance);
+  rules.within("kickProbability", parameters.kickProbability, 0., 1.);
+  rules.nonNegative("kickSpeed", parameters.kickSpeed);
+  rules.nonNegative("kickSpeedNoise", parameters.kickSpeedNoise);
+  rules.nonNegative("kickDirectionNoise", parameters.kickDirectionNoise);
+}
+
 MCSDA_ROLLOUT_BACKEND(SimplifiedForwardModel, SimplifiedModelParameters, "simplified", "the learner and the ball in a simple model with noise; opponents near the ball kick it");
 
 SimplifiedForwardModel::SimplifiedForwardModel(const RolloutSettings& settings, const SimplifiedModelParameters& parameters) : settings(settings), model(*settings.model), parameters(parameters), ownGoal(model.field.xPosOwnGroundLine, 0.f)

@@ -28,6 +28,7 @@
 #include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
 #include "Tools/BehaviorControl/DefenderMotion.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
+#include "Tools/Debugging/Debugging.h"
 
 CARD(MCSDADefenderCard,
 {,
@@ -58,6 +59,20 @@ CARD(MCSDADefenderCard,
 
 class MCSDADefenderCard : public MCSDADefenderCardBase
 {
+public:
+  /** Bad motion parameters are reported once; the card then stands instead of walking with them. */
+  MCSDADefenderCard()
+  {
+    for(const DefenderMotion::ParameterProblem& problem : DefenderMotion::parameterProblems(motion))
+    {
+      OUTPUT_ERROR("MCSDADefenderCard: motion." << problem.attribute << " = " << problem.value << " must be " << problem.rule << "; the defender stands");
+      motionValid = false;
+    }
+  }
+
+private:
+  bool motionValid = true;
+
   bool preconditions() const override
   {
     return theRobotInfo.number == defenderNumber && theGameInfo.state == STATE_PLAYING;
@@ -109,6 +124,11 @@ class MCSDADefenderCard : public MCSDADefenderCardBase
   /** Walks along the field axis of an action (or stands), turning towards the ball. */
   void executeAction(DefenderAction::Action move)
   {
+    if(!motionValid)
+    {
+      theStandSkill();
+      return;
+    }
     const DefenderWalk walk = DefenderMotion::walk(move, theRobotPose, theFieldBall.positionRelative, theFieldDimensions, motion);
     if(walk.stand)
       theStandSkill();
