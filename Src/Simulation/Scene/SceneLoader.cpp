@@ -382,7 +382,7 @@ namespace
         return defaultValue;
       const std::optional<SceneColor> value = SceneUnits::parseColor(attribute->value);
       if(!value)
-        fail(*attribute, "attribute '" + std::string(name) + "' of " + instance.tag() + ": '" + attribute->value + "' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a))");
+        fail(*attribute, "attribute '" + std::string(name) + "' of " + instance.tag() + ": '" + attribute->value + "' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a); r, g, b within [0, 255] or [0%, 100%], a within [0, 1])");
       return *value;
     }
 

@@ -69,9 +69,11 @@ TEST(SceneErrorTest, BadUnits)
 TEST(SceneErrorTest, BadColorsAndBooleans)
 {
   EXPECT_EQ(errorOf("<Simulation>\n<Scene color=\"#12345\"/></Simulation>"),
-    "main.ros2:2: attribute 'color' of <Scene>: '#12345' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a))");
+    "main.ros2:2: attribute 'color' of <Scene>: '#12345' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a); r, g, b within [0, 255] or [0%, 100%], a within [0, 1])");
   EXPECT_EQ(errorOf(scene("<Compound><Appearance><BoxAppearance width=\"1\" height=\"1\" depth=\"1\"><Surface diffuseColor=\"rgb(300,0,0)\"/></BoxAppearance></Appearance></Compound>")),
-    "main.ros2:3: attribute 'diffuseColor' of <Surface>: 'rgb(300,0,0)' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a))");
+    "main.ros2:3: attribute 'diffuseColor' of <Surface>: 'rgb(300,0,0)' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a); r, g, b within [0, 255] or [0%, 100%], a within [0, 1])");
+  EXPECT_EQ(errorOf(scene("<Compound><Appearance><BoxAppearance width=\"1\" height=\"1\" depth=\"1\"><Surface diffuseColor=\"rgb(500%, -5%, 0%)\"/></BoxAppearance></Appearance></Compound>")),
+    "main.ros2:3: attribute 'diffuseColor' of <Surface>: 'rgb(500%, -5%, 0%)' is not a colour (#rgb, #rgba, #rrggbb, #rrggbbaa, rgb(r,g,b), rgba(r,g,b,a); r, g, b within [0, 255] or [0%, 100%], a within [0, 1])");
   EXPECT_EQ(errorOf("<Simulation><Scene bodyCollisions=\"yes\"/></Simulation>"),
     "main.ros2:1: attribute 'bodyCollisions' of <Scene>: 'yes' is not a boolean (true/1/on, false/0/off)");
   EXPECT_EQ(errorOf(scene("<Compound><Appearance><BoxAppearance width=\"1\" height=\"1\" depth=\"1\"><Surface diffuseColor=\"#fff\" shininess=\"200\"/></BoxAppearance></Appearance></Compound>")),
