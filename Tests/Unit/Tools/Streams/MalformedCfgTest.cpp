@@ -226,7 +226,7 @@ TEST(MalformedCfgTest, NotANumber)
   EXPECT_EQ(errorWith("f", "f = abc;"), "m.cfg:4: attribute 'f': 'abc' is not a number");
   EXPECT_EQ(errorWith("f", "f = 1.5f;"), "m.cfg:4: attribute 'f': '1.5f' is not a number");
   EXPECT_EQ(errorWith("f", "f = 10mm;"), "m.cfg:4: attribute 'f': '10mm' is not a number");
-  EXPECT_EQ(errorWith("f", "f = 1e999;"), "m.cfg:4: attribute 'f': '1e999' is not a number");
+  EXPECT_EQ(errorWith("f", "f = 1e999;"), "m.cfg:4: attribute 'f': '1e999' is not a finite number");
   EXPECT_EQ(errorWith("p", "p = {x = 1; y = two;};"), "m.cfg:9: attribute 'p.y': 'two' is not a number");
   EXPECT_EQ(errorWith("points", "points = [{x = 1; y = 2;}, {x = a; y = 2;}];"), "m.cfg:12: attribute 'points[1].x': 'a' is not a number");
 }

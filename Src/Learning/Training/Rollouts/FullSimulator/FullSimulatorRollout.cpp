@@ -8,8 +8,7 @@
 #include "Simulation/World/SimWorld.h"
 #include <algorithm>
 
-/** Rollouts/fullSimulator.cfg has only a bool: no ranges. */
-static void checkRules(ParameterRules&, const FullSimulatorParameters&) {}
+void checkRules(ParameterRules&, const FullSimulatorParameters&) {} // only a bool: no ranges
 
 MCSDA_ROLLOUT_BACKEND(FullSimulatorRollout, FullSimulatorParameters, "fullSimulator", "a copy of the match's world in the match simulator; the other robots keep their last commands");
 

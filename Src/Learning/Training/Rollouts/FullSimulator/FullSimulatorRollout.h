@@ -22,6 +22,9 @@ STREAMABLE(FullSimulatorParameters,
   (bool) walkNoise, /**< Whether the robots' walk speeds are drawn with the simulator's noise at every behaviour frame. */
 });
 
+/** The ranges of Rollouts/fullSimulator.cfg's values (RolloutBackends::readParameters checks them). */
+void checkRules(ParameterRules& rules, const FullSimulatorParameters& parameters);
+
 class FullSimulatorRollout : public RolloutBackend
 {
 public:

@@ -7,8 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-/** The ranges of Rollouts/simplified.cfg's values. */
-static void checkRules(ParameterRules& rules, const SimplifiedModelParameters& parameters)
+void checkRules(ParameterRules& rules, const SimplifiedModelParameters& parameters)
 {
   rules.within("stepDuration", parameters.stepDuration, 1, 10000);
   rules.nonNegative("learnerSpeed", parameters.learnerSpeed);

@@ -39,6 +39,9 @@ STREAMABLE(SimplifiedModelParameters,
   (Angle) kickDirectionNoise,
 });
 
+/** The ranges of Rollouts/simplified.cfg's values (RolloutBackends::readParameters checks them). */
+void checkRules(ParameterRules& rules, const SimplifiedModelParameters& parameters);
+
 class SimplifiedForwardModel : public RolloutBackend
 {
 public:
