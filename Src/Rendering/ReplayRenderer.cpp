@@ -64,8 +64,39 @@ CameraView ReplayRenderer::cameraFor(const MatchLogFrame& frame, float dt)
   return CameraView::sensor(camera, robot.cameraAngleX, robot.cameraAngleY, options.width, options.height);
 }
 
-const cv::Mat& ReplayRenderer::render(const MatchLogFrame& frame, float dt, const MatchLogSearch* search)
+MatchLogFrame ReplayRenderer::finite(const MatchLogFrame& frame)
 {
+  MatchLogFrame result = frame;
+  if(std::isfinite(frame.ballX) && std::isfinite(frame.ballY))
+  {
+    lastFinite.ballX = frame.ballX;
+    lastFinite.ballY = frame.ballY;
+  }
+  result.ballX = lastFinite.ballX;
+  result.ballY = lastFinite.ballY;
+  lastFinite.robots.resize(frame.robots.size());
+  for(std::size_t i = 0; i < frame.robots.size(); ++i)
+  {
+    const MatchLogRobotFrame& robot = frame.robots[i];
+    MatchLogRobotFrame& kept = lastFinite.robots[i];
+    if(std::isfinite(robot.x) && std::isfinite(robot.y) && std::isfinite(robot.rotation) && std::isfinite(robot.headPan))
+    {
+      kept.x = robot.x;
+      kept.y = robot.y;
+      kept.rotation = robot.rotation;
+      kept.headPan = robot.headPan;
+    }
+    result.robots[i].x = kept.x;
+    result.robots[i].y = kept.y;
+    result.robots[i].rotation = kept.rotation;
+    result.robots[i].headPan = kept.headPan;
+  }
+  return result;
+}
+
+const cv::Mat& ReplayRenderer::render(const MatchLogFrame& logged, float dt, const MatchLogSearch* search)
+{
+  const MatchLogFrame frame = finite(logged);
   lastCamera = cameraFor(frame, dt);
   renderer->draw(lastCamera, ScenePosing::fromLog(renderScene, header, frame));
   cv::Mat& image = context->image();

@@ -35,7 +35,9 @@ public:
 
   /**
    * The composed image of a frame (valid until the next call); dt: match seconds since the previous frame rendered (moves the broadcast camera);
-   * search: an MCSDA decision's search to show in the overlay.
+   * search: an MCSDA decision's search to show in the overlay. A ball or robot pose that is not
+   * finite (a log the reader would refuse, or a frame made by hand) is not shown: the last finite
+   * one of the frames rendered before stands in for it, so the camera keeps its previous state.
    */
   const cv::Mat& render(const MatchLogFrame& frame, float dt, const MatchLogSearch* search = nullptr);
 
@@ -53,6 +55,9 @@ public:
 private:
   CameraView cameraFor(const MatchLogFrame& frame, float dt);
 
+  /** The frame with each non-finite ball position or robot pose replaced by the last finite one (and those remembered). */
+  MatchLogFrame finite(const MatchLogFrame& frame);
+
   const FieldDimensions& field;
   const MatchLogHeader& header;
   Options options;
@@ -64,4 +69,5 @@ private:
   int cameraLogRobot = -1; /**< In the log's robots. */
   std::string teamColors[2];
   CameraView lastCamera;
+  MatchLogFrame lastFinite; /**< The last finite ball position and robot poses rendered. */
 };

@@ -11,8 +11,10 @@
 #include "Learning/SearchLog/SearchLog.h"
 #include "Learning/SearchLog/SearchSummary.h"
 #include "Simulation/Match/MatchLogError.h"
+#include "Simulation/Match/MatchLogPaths.h"
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/World/SimEvent.h"
+#include "Tools/Streams/SimpleMap.h"
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -21,6 +23,7 @@ namespace
 {
   const char* const description =
     "info reads a match log (Docs/MatchLog.md) and prints its summary: format version, seed, scene,\n"
+    "where its scene and configuration folder are found here (as render looks for them), the\n"
     "robots and scenarios per team, frames, duration (match time, h:mm:ss), final score and the number\n"
     "of events of each type. Exit 0 if the log is complete and intact; otherwise 'FILE: byte OFFSET:\n"
     "message' (not a match log, unsupported version, truncated, checksum mismatch, malformed record) on\n"
@@ -43,6 +46,41 @@ namespace
     std::size_t otherEvents = 0;
     SearchSummary searches;
   };
+
+  /** Where the log's scene and configuration folder are on this machine (MatchLogPaths), or why not. */
+  struct Here
+  {
+    std::string scene, configDirectory; /**< Empty if not found */
+    std::string sceneProblem, configProblem; /**< Why not found, or a different scene's warning */
+  };
+
+  Here locate(const std::string& file, const MatchLogHeader& header)
+  {
+    Here here;
+    const std::vector<std::string> roots = CommonOptions::logRoots(file);
+    try
+    {
+      here.scene = MatchLogPaths::scene(file, header, roots, "", here.sceneProblem);
+    }
+    catch(const ConfigError& error)
+    {
+      here.sceneProblem = error.what();
+    }
+    try
+    {
+      here.configDirectory = MatchLogPaths::configDirectory(file, header, roots, "");
+    }
+    catch(const ConfigError& error)
+    {
+      here.configProblem = error.what();
+    }
+    return here;
+  }
+
+  std::string crcText(std::uint32_t crc)
+  {
+    return crc ? Figures::format(" (CRC-32 0x%08x)", crc) : std::string();
+  }
 
   std::string duration(std::uint32_t milliseconds)
   {
@@ -80,15 +118,17 @@ namespace
           << ", scenario " << robot.scenario << "\n";
   }
 
-  void print(Results& results, const std::string& file, const MatchLogReader& reader, const Contents& contents)
+  void print(Results& results, const std::string& file, const MatchLogReader& reader, const Contents& contents, const Here& here)
   {
     const MatchLogHeader& header = reader.header();
     const MatchLogEnd& end = reader.end();
     std::ostream& out = results.text();
-    out << file << ": match log, format version " << MatchLogFormat::version << ", " << reader.fileSize() << " bytes\n"
+    out << file << ": match log, format version " << header.version << ", " << reader.fileSize() << " bytes\n"
         << "seed: " << header.seed << "\n"
-        << "scene: " << header.scene << "\n"
+        << "scene: " << header.scene << crcText(header.sceneCrc) << "\n"
+        << "  here: " << (here.scene.empty() ? "not found" : here.scene) << (here.sceneProblem.empty() ? "" : " (" + here.sceneProblem + ")") << "\n"
         << "config: " << header.configDirectory << "\n"
+        << "  here: " << (here.configDirectory.empty() ? "not found (" + here.configProblem + ")" : here.configDirectory) << "\n"
         << "created: " << header.created << "\n"
         << "step " << header.stepDuration << " ms, behaviour " << header.behaviorRate << " Hz, half " << duration(header.halfDuration) << "\n";
     printTeams(out, header);
@@ -111,7 +151,7 @@ namespace
       out << "skipped records of later format additions: " << reader.skippedRecords() << "\n";
   }
 
-  nlohmann::json json(const std::string& file, const MatchLogReader& reader, const Contents& contents)
+  nlohmann::json json(const std::string& file, const MatchLogReader& reader, const Contents& contents, const Here& here)
   {
     const MatchLogHeader& header = reader.header();
     const MatchLogEnd& end = reader.end();
@@ -123,8 +163,9 @@ namespace
       events[eventNames[i]] = contents.counts[i];
     events["other"] = contents.otherEvents;
     const SearchSummary& searches = contents.searches;
-    return {{"file", file}, {"version", MatchLogFormat::version}, {"bytes", reader.fileSize()}, {"seed", header.seed}, {"scene", header.scene},
-      {"configDirectory", header.configDirectory}, {"created", header.created}, {"stepDuration", header.stepDuration}, {"behaviorRate", header.behaviorRate},
+    const auto found = [](const std::string& path) { return path.empty() ? nlohmann::json() : nlohmann::json(path); };
+    return {{"file", file}, {"version", header.version}, {"bytes", reader.fileSize()}, {"seed", header.seed}, {"scene", header.scene}, {"sceneCrc32", header.sceneCrc},
+      {"sceneHere", found(here.scene)}, {"configDirectory", header.configDirectory}, {"configDirectoryHere", found(here.configDirectory)}, {"created", header.created}, {"stepDuration", header.stepDuration}, {"behaviorRate", header.behaviorRate},
       {"halfDuration", header.halfDuration}, {"teamNumbers", {header.teamNumbers[0], header.teamNumbers[1]}}, {"robots", robots}, {"frames", end.frames}, {"time", end.time},
       {"score", {end.score[0], end.score[1]}}, {"events", events},
       {"searches", {{"decisions", searches.decisions}, {"followed", searches.followed}, {"rollouts", searches.rollouts}, {"meanLoss", searches.meanLoss()}}},
@@ -143,8 +184,9 @@ namespace
         else if(type == SearchRecordPayload::type)
           contents.searches.add(SearchLog::read(reader));
       Results results(options.json);
-      print(results, options.file, reader, contents);
-      results.write(json(options.file, reader, contents));
+      const Here here = locate(options.file, reader.header());
+      print(results, options.file, reader, contents, here);
+      results.write(json(options.file, reader, contents, here));
       return CommandLine::done;
     }
     catch(const MatchLogError& error)

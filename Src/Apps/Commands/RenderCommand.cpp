@@ -14,6 +14,7 @@
 #include "Rendering/ReplayRenderer.h"
 #include "Rendering/SearchOverlay.h"
 #include "Rendering/VideoEncoder.h"
+#include "Simulation/Match/MatchLogPaths.h"
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/SimModel.h"
@@ -143,8 +144,13 @@ namespace
       std::cerr << options.log << ": --searches, but the log holds no MCSDA searches (mcsda train --log or mcsda match --search records them)\n";
       return CommandLine::badInput;
     }
-    const std::string configDirectory = CommonOptions::configDirectory(options.config.empty() ? log.header.configDirectory : options.config);
-    const SceneModel sceneModel = SceneLoader::load(options.scene.empty() ? log.header.scene : options.scene);
+    const std::vector<std::string> roots = CommonOptions::logRoots(options.log);
+    std::string warning;
+    const std::string scene = MatchLogPaths::scene(options.log, log.header, roots, options.scene, warning);
+    const std::string configDirectory = MatchLogPaths::configDirectory(options.log, log.header, roots, options.config);
+    if(!warning.empty())
+      std::cerr << "mcsda render: warning: " << warning << "\n";
+    const SceneModel sceneModel = SceneLoader::load(scene);
     const SimModel model = SimModel::build(sceneModel, configDirectory);
     const std::string cameraError = ReplayRenderer::cameraError(RenderScene::build(sceneModel), options.picture.camera);
     if(!cameraError.empty())

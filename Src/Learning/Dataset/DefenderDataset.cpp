@@ -65,11 +65,13 @@ std::vector<DefenderSample> DefenderDataset::decode(const std::string& bytes, co
     const std::size_t actionAt = in.position();
     const std::uint8_t action = in.u8();
     const std::uint8_t source = in.u8();
-    in.u16();
+    const std::uint16_t padding = in.u16();
     if(action >= DefenderAction::numOfActions)
       throw DatasetError(name, actionAt, "sample " + std::to_string(i) + ": action " + std::to_string(action) + " does not exist");
     if(source > DefenderSample::mcsda)
       throw DatasetError(name, actionAt + 1, "sample " + std::to_string(i) + ": source " + std::to_string(source) + " does not exist");
+    if(padding != 0)
+      throw DatasetError(name, actionAt + 2, "sample " + std::to_string(i) + ": padding " + std::to_string(padding) + " must be 0");
     sample.action = static_cast<DefenderAction::Action>(action);
     sample.source = static_cast<DefenderSample::Source>(source);
     sample.iteration = in.u32();

@@ -5,6 +5,7 @@
 #include "MCSDATrainer.h"
 #include "SearchRecord.h"
 #include "Learning/SearchLog/SearchLog.h"
+#include "Simulation/Match/MatchLogPaths.h"
 #include "Simulation/World/RandomStreams.h"
 #include "Simulation/World/SimRandom.h"
 #include "Tools/Streams/Crc32.h"
@@ -97,7 +98,7 @@ void MCSDATrainer::iterate(const RollInLog* log)
   if(log)
   {
     MatchLogHeader header = MatchRecorder::header(*match, log->created);
-    header.scene = log->scene;
+    MatchLogPaths::record(header, log->scene, match->setup().configDirectory);
     recorder = std::make_unique<MatchRecorder>(log->path, header, *match);
   }
   states = rollIn.play(state.policy, state.seed, iteration, *match, recorder.get());

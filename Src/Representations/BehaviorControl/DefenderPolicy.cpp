@@ -6,6 +6,7 @@
 
 #include "DefenderPolicy.h"
 #include <array>
+#include <cmath>
 
 DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features) const
 {
@@ -24,7 +25,7 @@ DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features) 
         break;
       index = next;
     }
-    if(index < nodes.size() && nodes[index].feature < 0)
+    if(index < nodes.size() && nodes[index].feature < 0 && nodes[index].action < DefenderAction::numOfActions)
       ++votes[nodes[index].action];
   }
   DefenderAction::Action best = DefenderAction::stand;
@@ -47,10 +48,16 @@ std::string DefenderPolicy::check() const
     {
       const DefenderPolicyNode& node = nodes[i];
       const std::string where = "tree " + std::to_string(t) + " node " + std::to_string(i) + ": ";
-      if(node.feature < 0)
+      if(node.feature == -1)
+      {
+        if(node.action >= DefenderAction::numOfActions)
+          return where + "action " + std::to_string(static_cast<int>(node.action)) + " does not exist (0 .. " + std::to_string(DefenderAction::numOfActions - 1) + ")";
         continue;
-      if(node.feature >= DefenderFeatures::count)
-        return where + "feature " + std::to_string(node.feature) + " does not exist (0 .. " + std::to_string(DefenderFeatures::count - 1) + ")";
+      }
+      if(node.feature < 0 || node.feature >= DefenderFeatures::count)
+        return where + "feature " + std::to_string(node.feature) + " does not exist (-1 for a leaf, 0 .. " + std::to_string(DefenderFeatures::count - 1) + ")";
+      if(!std::isfinite(node.threshold))
+        return where + "threshold " + std::to_string(node.threshold) + " must be finite";
       for(const int child : {node.below, node.above})
         if(child <= static_cast<int>(i) || child >= static_cast<int>(nodes.size()))
           return where + "child " + std::to_string(child) + " must be after the node and inside the tree (" + std::to_string(nodes.size()) + " nodes)";

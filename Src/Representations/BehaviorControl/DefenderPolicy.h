@@ -39,7 +39,9 @@ STREAMABLE(DefenderPolicy,
   DefenderAction::Action decide(const DefenderFeatures& features) const;
 
   /**
-   * Checks the structure (feature indices, child indices, no cycles).
+   * Checks every node: a feature index of 0 .. count - 1 (or -1 for a leaf), a finite threshold,
+   * children after the node and inside the tree (so no cycles), a leaf's action one of the actions.
+   * The one statement of what a valid policy is, for the trainer, the commands and the plugin.
    * @return An empty string if the policy is valid, else what is wrong.
    */
   std::string check() const,

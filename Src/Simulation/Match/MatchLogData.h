@@ -9,6 +9,7 @@
 
 #pragma once
 
+#include "MatchLogFormat.h"
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,8 +26,10 @@ struct MatchLogRobot
 struct MatchLogHeader
 {
   std::uint64_t seed = 0;
-  std::string scene; /**< The scene file as given. */
-  std::string configDirectory;
+  std::string scene; /**< The scene file, relative to the project root (MatchLogPaths) or absolute. */
+  std::string configDirectory; /**< The configuration folder, as scene. */
+  std::uint32_t sceneCrc = 0; /**< The CRC-32 of the scene file's bytes; 0: unknown (version 1). */
+  std::uint32_t version = MatchLogFormat::version; /**< The format version of the file read (MatchLogFormat::version); not a field of the header record. */
   std::uint32_t stepDuration = 10; /**< ms */
   std::uint32_t behaviorRate = 30; /**< frames per second */
   std::uint32_t halfDuration = 600000; /**< ms */

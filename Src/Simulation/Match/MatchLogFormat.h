@@ -1,7 +1,7 @@
 /**
  * @file Simulation/Match/MatchLogFormat.h
  *
- * The constants of the match log file format, version 1 (Docs/MatchLog.md): the file header,
+ * The constants of the match log file format, version 2 (Docs/MatchLog.md): the file header,
  * the record types and the limits that writer and reader share.
  */
 
@@ -16,8 +16,13 @@ namespace MatchLogFormat
   constexpr char magic[8] = {'M', 'C', 'S', 'D', 'A', 'L', 'O', 'G'};
   constexpr std::size_t magicSize = sizeof(magic);
 
-  /** Raised only when the meaning of existing records changes; new record types keep it. */
-  constexpr std::uint32_t version = 1;
+  /**
+   * Raised only when the meaning of existing records changes; new record types keep it.
+   * Version 2 records the scene and the configuration folder relative to the project root and
+   * the scene's CRC-32; version 1 (paths as given, no CRC-32) is still read.
+   */
+  constexpr std::uint32_t version = 2;
+  constexpr std::uint32_t oldestVersion = 1;
 
   /** The magic and the u32 version. */
   constexpr std::size_t fileHeaderSize = magicSize + 4;
@@ -50,8 +55,11 @@ namespace MatchLogFormat
   /** The longest string (bytes). */
   constexpr std::uint32_t maxStringLength = 65535;
 
-  /** The most robots a match has (7 per team). */
-  constexpr std::size_t maxRobots = 14;
+  /** The highest player number. */
+  constexpr int maxPlayersPerTeam = 7;
+
+  /** The most robots a match has (two teams). */
+  constexpr std::size_t maxRobots = 2 * maxPlayersPerTeam;
 
   /** The fixed payload sizes. */
   constexpr std::size_t eventPayloadSize = 19;

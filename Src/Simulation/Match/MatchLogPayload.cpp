@@ -6,6 +6,13 @@
 
 #include "MatchLogPayload.h"
 #include "MatchLogFormat.h"
+#include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/BehaviorControl/DefenderAction.h"
+#include "Representations/MotionControl/MotionRequest.h"
+#include "Simulation/World/SimEvent.h"
+#include "Simulation/World/WorldState.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+#include <cmath>
 
 namespace
 {
@@ -43,6 +50,49 @@ namespace
     return robots;
   }
 
+  /** "PART: FIELD VALUE must be RULE" at start: the message of a field out of its range. */
+  [[noreturn]] void failField(const BinaryReader& in, std::size_t start, const std::string& field, const std::string& value, const std::string& rule)
+  {
+    in.fail(start, in.part + ": " + field + " " + value + " must be " + rule);
+  }
+
+  /** A float that must be finite (NaN and infinities are not positions, speeds or angles). */
+  float getFinite(BinaryReader& in, const char* field)
+  {
+    const std::size_t start = in.position();
+    const float value = in.f32();
+    if(!std::isfinite(value))
+      failField(in, start, field, std::to_string(value), "a finite number");
+    return value;
+  }
+
+  /** An unsigned integer of a reader function that must lie in [min, max]. */
+  template<typename Read> auto getInRange(BinaryReader& in, Read read, const char* field, long long min, long long max)
+  {
+    const std::size_t start = in.position();
+    const auto value = (in.*read)();
+    if(static_cast<long long>(value) < min || static_cast<long long>(value) > max)
+      failField(in, start, field, std::to_string(value), std::to_string(min) + " .. " + std::to_string(max));
+    return value;
+  }
+
+  /** A byte that must be one of the count values of an enumeration (0 .. count - 1). */
+  std::uint8_t getEnum(BinaryReader& in, const char* field, unsigned count)
+  {
+    return getInRange(in, &BinaryReader::u8, field, 0, static_cast<long long>(count) - 1);
+  }
+
+  /** A PENALTY_* of RoboCupGameControlData.h: none, the SPL's penalties, substitute or manual. */
+  std::uint8_t getPenalty(BinaryReader& in)
+  {
+    const std::size_t start = in.position();
+    const std::uint8_t value = in.u8();
+    if(value > PENALTY_SPL_ILLEGAL_POSITION_IN_SET && value != PENALTY_SUBSTITUTE && value != PENALTY_MANUAL)
+      failField(in, start, "penalty", std::to_string(value),
+        "a PENALTY_* (0 .. " + std::to_string(PENALTY_SPL_ILLEGAL_POSITION_IN_SET) + ", " + std::to_string(PENALTY_SUBSTITUTE) + " or " + std::to_string(PENALTY_MANUAL) + ")");
+    return value;
+  }
+
   std::string robotPart(std::size_t index, std::size_t robots)
   {
     return "robot " + std::to_string(index + 1) + " of " + std::to_string(robots);
@@ -62,6 +112,7 @@ void MatchLogPayload::append(std::string& bytes, const MatchLogHeader& header)
   out.u64(header.seed);
   putString(out, header.scene);
   putString(out, header.configDirectory);
+  out.u32(header.sceneCrc);
   out.u32(header.stepDuration);
   out.u32(header.behaviorRate);
   out.u32(header.halfDuration);
@@ -81,15 +132,18 @@ void MatchLogPayload::append(std::string& bytes, const MatchLogHeader& header)
   putString(out, header.created);
 }
 
-void MatchLogPayload::decode(const char* data, std::size_t size, MatchLogHeader& header)
+void MatchLogPayload::decode(const char* data, std::size_t size, std::uint32_t version, MatchLogHeader& header)
 {
+  header.version = version;
   BinaryReader in = reader(data, size, "header", "the match fields");
   header.seed = in.u64();
   header.scene = getString(in);
   header.configDirectory = getString(in);
-  header.stepDuration = in.u32();
-  header.behaviorRate = in.u32();
-  header.halfDuration = in.u32();
+  header.sceneCrc = version >= 2 ? in.u32() : 0u;
+  const long long maxU32 = 0xffffffffll;
+  header.stepDuration = getInRange(in, &BinaryReader::u32, "stepDuration", 1, maxU32);
+  header.behaviorRate = getInRange(in, &BinaryReader::u32, "behaviorRate", 1, maxU32);
+  header.halfDuration = getInRange(in, &BinaryReader::u32, "halfDuration", 1, maxU32);
   header.teamNumbers[0] = in.u16();
   header.teamNumbers[1] = in.u16();
   const std::size_t robots = getRobotCount(in, "header");
@@ -103,7 +157,7 @@ void MatchLogPayload::decode(const char* data, std::size_t size, MatchLogHeader&
     robot.team = in.u8();
     if(robot.team > 1)
       in.fail(teamPosition, "robot " + std::to_string(i + 1) + " has team " + std::to_string(robot.team) + " (must be 0 or 1)");
-    robot.number = in.u8();
+    robot.number = getInRange(in, &BinaryReader::u8, "number", 1, MatchLogFormat::maxPlayersPerTeam);
     robot.teamColor = getString(in);
     robot.scenario = getString(in);
   }
@@ -148,17 +202,18 @@ void MatchLogPayload::decode(const char* data, std::size_t size, std::size_t rob
 {
   BinaryReader in = reader(data, size, "frame", "the game and ball fields");
   frame.time = in.u32();
-  frame.state = in.u8();
-  frame.setPlay = in.u8();
-  frame.kickingTeam = in.u8();
-  frame.firstHalf = in.u8();
+  frame.state = getInRange(in, &BinaryReader::u8, "state", STATE_INITIAL, STATE_FINISHED);
+  frame.setPlay = getInRange(in, &BinaryReader::u8, "setPlay", SET_PLAY_NONE, SET_PLAY_PENALTY_KICK);
+  frame.kickingTeam = getInRange(in, &BinaryReader::u8, "kickingTeam", 0, 1);
+  frame.firstHalf = getInRange(in, &BinaryReader::u8, "firstHalf", 0, 1);
   frame.score[0] = in.u8();
   frame.score[1] = in.u8();
   frame.timeRemaining = in.i32();
-  frame.ballX = in.f32();
-  frame.ballY = in.f32();
-  frame.ballVx = in.f32();
-  frame.ballVy = in.f32();
+  // The ball may be anywhere, also outside the field; it only has to be a number.
+  frame.ballX = getFinite(in, "ball x");
+  frame.ballY = getFinite(in, "ball y");
+  frame.ballVx = getFinite(in, "ball vx");
+  frame.ballVy = getFinite(in, "ball vy");
   const std::size_t countPosition = in.position();
   const std::size_t count = getRobotCount(in, "frame");
   if(count != robots)
@@ -168,15 +223,15 @@ void MatchLogPayload::decode(const char* data, std::size_t size, std::size_t rob
   {
     in.part = robotPart(i, count);
     MatchLogRobotFrame& robot = frame.robots[i];
-    robot.x = in.f32();
-    robot.y = in.f32();
-    robot.rotation = in.f32();
-    robot.phase = in.u8();
-    robot.penalty = in.u8();
-    robot.motion = in.u8();
-    robot.activity = in.u8();
-    robot.action = in.i8();
-    robot.headPan = in.f32();
+    robot.x = getFinite(in, "x");
+    robot.y = getFinite(in, "y");
+    robot.rotation = getFinite(in, "rotation");
+    robot.phase = getEnum(in, "phase", SimRobotState::offField + 1); // offField is the last phase
+    robot.penalty = getPenalty(in);
+    robot.motion = getEnum(in, "motion", MotionRequest::numOfMotions);
+    robot.activity = getEnum(in, "activity", BehaviorStatus::numOfActivitys);
+    robot.action = getInRange(in, &BinaryReader::i8, "action", -1, DefenderAction::numOfActions - 1);
+    robot.headPan = getFinite(in, "headPan");
     robot.skill = getString(in);
   }
   in.part = "its " + std::to_string(count) + " robots";
@@ -195,18 +250,18 @@ void MatchLogPayload::append(std::string& bytes, const MatchLogEvent& event)
   out.f32(event.y);
 }
 
-void MatchLogPayload::decode(const char* data, std::size_t size, MatchLogEvent& event)
+void MatchLogPayload::decode(const char* data, std::size_t size, std::size_t robots, MatchLogEvent& event)
 {
   if(size != MatchLogFormat::eventPayloadSize)
     throw BinaryReadError(0, "the event payload has " + std::to_string(size) + " bytes instead of " + std::to_string(MatchLogFormat::eventPayloadSize));
   BinaryReader in = reader(data, size, "event", "its fields");
   event.time = in.u32();
-  event.type = in.u8();
-  event.robot = in.i8();
-  event.team = in.i8();
+  event.type = getEnum(in, "type", SimEvent::placement + 1); // placement is the last type
+  event.robot = getInRange(in, &BinaryReader::i8, "robot", -1, static_cast<long long>(robots) - 1);
+  event.team = getInRange(in, &BinaryReader::i8, "team", -1, 1);
   event.detail = in.i32();
-  event.x = in.f32();
-  event.y = in.f32();
+  event.x = getFinite(in, "x");
+  event.y = getFinite(in, "y");
 }
 
 void MatchLogPayload::append(std::string& bytes, const MatchLogEnd& end)

@@ -3,7 +3,8 @@
  *
  * The payloads of the match log's own records (Docs/MatchLog.md): encoding appends the
  * little-endian bytes of a header, frame, event or end summary to a buffer; decoding reads them
- * back and checks that the payload is exactly what its type and counts say. Decoding throws
+ * back and checks that the payload is exactly what its type and counts say and that every field
+ * lies in its range (enumerations, finite numbers, robot indices; Docs/MatchLog.md). Decoding throws
  * BinaryReadError, its offset counting bytes from the start of the payload.
  */
 
@@ -27,10 +28,10 @@ namespace MatchLogPayload
   void append(std::string& out, const MatchLogEnd& end);
 
   /** Decode a payload of size bytes; throws BinaryReadError if it is malformed. */
-  void decode(const char* data, std::size_t size, MatchLogHeader& header);
+  void decode(const char* data, std::size_t size, std::uint32_t version, MatchLogHeader& header);
   /** robots: the number of robots the header names, which every frame must have. */
   void decode(const char* data, std::size_t size, std::size_t robots, MatchLogFrame& frame);
-  void decode(const char* data, std::size_t size, MatchLogEvent& event);
+  void decode(const char* data, std::size_t size, std::size_t robots, MatchLogEvent& event);
   void decode(const char* data, std::size_t size, MatchLogEnd& end);
 
   /**

@@ -51,15 +51,16 @@ MatchLogReader::MatchLogReader(const std::string& path, const std::vector<std::u
   if(available < sizeof(fileHeader))
     fail(0, "truncated: the file header at byte 0 needs " + std::to_string(sizeof(fileHeader)) + " bytes, the file ends at " + std::to_string(size));
   const std::uint32_t version = BinaryReader(fileHeader + MatchLogFormat::magicSize, 4, "the file header").u32();
-  if(version != MatchLogFormat::version)
-    fail(MatchLogFormat::magicSize, "unsupported format version " + std::to_string(version) + " (this program reads version " + std::to_string(MatchLogFormat::version) + ")");
+  if(version < MatchLogFormat::oldestVersion || version > MatchLogFormat::version)
+    fail(MatchLogFormat::magicSize, "unsupported format version " + std::to_string(version) + " (this program reads versions " + std::to_string(MatchLogFormat::oldestVersion) + " to " +
+      std::to_string(MatchLogFormat::version) + ")");
   offset = sizeof(fileHeader);
 
   if(!readRecord())
     fail(offset, "truncated: the header record is missing, the file ends at " + std::to_string(size));
   if(recordType != MatchLogFormat::headerRecord)
     fail(recordOffset, where() + ": a " + typeName(recordType) + " record before the header record");
-  decodeOwn(theHeader);
+  decodeOwn(version, theHeader);
 }
 
 MatchLog MatchLogReader::read(const std::string& path, const std::vector<std::uint8_t>& additions)
@@ -93,7 +94,7 @@ MatchLogFormat::RecordType MatchLogReader::next()
         ++frames;
         return MatchLogFormat::frameRecord;
       case MatchLogFormat::eventRecord:
-        decodeOwn(theEvent);
+        decodeOwn(theHeader.robots.size(), theEvent);
         ++events;
         return MatchLogFormat::eventRecord;
       case MatchLogFormat::endRecord:

@@ -3,6 +3,7 @@
  */
 
 #include "MatchRecorder.h"
+#include "MatchLogPaths.h"
 
 MatchRecorder::MatchRecorder(const std::string& path, const Match& match, const std::string& created) : writer(path, header(match, created))
 {
@@ -19,8 +20,7 @@ MatchLogHeader MatchRecorder::header(const Match& match, const std::string& crea
   const SimModel& model = match.model();
   MatchLogHeader header;
   header.seed = match.setup().seed;
-  header.scene = match.setup().scene;
-  header.configDirectory = match.setup().configDirectory;
+  MatchLogPaths::record(header, match.setup().scene, match.setup().configDirectory);
   header.stepDuration = static_cast<std::uint32_t>(model.match.stepDuration);
   header.behaviorRate = static_cast<std::uint32_t>(model.match.behaviorRate);
   header.halfDuration = static_cast<std::uint32_t>(model.referee.halfDuration);

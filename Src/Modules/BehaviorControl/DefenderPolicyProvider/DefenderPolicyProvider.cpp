@@ -5,7 +5,7 @@
  */
 
 #include "DefenderPolicyProvider.h"
-#include "Platform/BHAssert.h"
+#include "Tools/Debugging/Debugging.h"
 #include "Tools/Streams/InStreams.h"
 
 MAKE_MODULE(DefenderPolicyProvider, behaviorControl);
@@ -13,10 +13,17 @@ MAKE_MODULE(DefenderPolicyProvider, behaviorControl);
 DefenderPolicyProvider::DefenderPolicyProvider()
 {
   InMapFile stream(policyFile);
-  ASSERT(stream.exists());
+  std::string problem = "not found on the configuration search path";
   if(stream.exists())
+  {
     stream >> policy;
-  ASSERT(policy.check().empty());
+    problem = policy.check();
+  }
+  if(!problem.empty())
+  {
+    OUTPUT_ERROR("DefenderPolicyProvider: " << policyFile << ": invalid policy: " << problem << "; the defender stands instead");
+    policy = DefenderPolicy(); // no trees: decide() returns stand
+  }
 }
 
 void DefenderPolicyProvider::update(DefenderPolicy& theDefenderPolicy)

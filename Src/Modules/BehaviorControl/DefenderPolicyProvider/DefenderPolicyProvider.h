@@ -3,7 +3,9 @@
  *
  * Loads the MCSDA defender's policy once, from the .cfg file named by the parameter policyFile,
  * which is looked for on the configuration search path like every other configuration file
- * (e.g. Config/Policies/mcsdaDefender.cfg). A missing or malformed policy is an error at start-up.
+ * (e.g. Config/Policies/mcsdaDefender.cfg). Malformed text is an error at start-up; a missing file
+ * or a policy that DefenderPolicy::check() rejects is reported with OUTPUT_ERROR and not followed:
+ * the provider provides an empty policy instead, for which the defender stands.
  *
  * @author mcsda
  */

@@ -112,3 +112,16 @@ TEST(DefenderDatasetTest, BadFilesAreNamed)
   std::memcpy(&notFinite[DefenderDataset::headerSize + DefenderDataset::sampleSize + 8], &nan, 4);
   EXPECT_EQ(errorOf(resealed(notFinite)), "d.dat: byte " + std::to_string(DefenderDataset::headerSize + DefenderDataset::sampleSize + 8) + ": sample 1: feature 2 is not a finite number");
 }
+
+TEST(DefenderDatasetTest, PaddingMustBeZero)
+{
+  const std::string good = DefenderDataset::encode(someSamples());
+  for(const std::size_t byte : {26, 27})
+  {
+    std::string padded = good;
+    const std::size_t at = DefenderDataset::headerSize + DefenderDataset::sampleSize + byte; // sample 1's u16 after action and source
+    padded[at] = 1;
+    const std::string padding = byte == 26 ? "1" : "256";
+    EXPECT_EQ(errorOf(resealed(padded)), "d.dat: byte " + std::to_string(DefenderDataset::headerSize + DefenderDataset::sampleSize + 26) + ": sample 1: padding " + padding + " must be 0");
+  }
+}

@@ -118,6 +118,28 @@ TEST(PolicyFileTest, MalformedOrInvalidFilesGiveFileAndLine)
   EXPECT_NE(message.find("malformed.cfg:"), std::string::npos) << message;
 }
 
+TEST(PolicyFileTest, NonFiniteThresholdsAndUnknownActionsAreInvalid)
+{
+  const TemporaryFolder folder;
+  const auto policyWith = [&](const std::string& name, const std::string& threshold, const std::string& action) {
+    const std::string path = folder.path(name);
+    std::ofstream(path) << "name = \"x\";\niteration = 0;\ntrees = [{nodes = [{feature = 2; threshold = " << threshold << "; below = 1; above = 2; action = stand;},"
+                        << "{feature = -1; threshold = 0; below = 0; above = 0; action = stand;}, {feature = -1; threshold = 0; below = 0; above = 0; action = " << action << ";}];}];\n";
+    return path;
+  };
+  for(const char* threshold : {"nan", "inf", "-inf"})
+  {
+    const std::string path = policyWith(std::string("threshold") + threshold + ".cfg", threshold, "moveUp");
+    const std::string message = errorOf(path);
+    EXPECT_EQ(message, path + ": invalid policy: tree 0 node 0: threshold " + threshold + " must be finite");
+  }
+  const std::string action = policyWith("action.cfg", "0", "5");
+  const std::string message = errorOf(action);
+  EXPECT_NE(message.find(action), std::string::npos) << message;
+  EXPECT_NE(message.find("5"), std::string::npos) << message;
+  EXPECT_NO_THROW(PolicyFile::read(policyWith("valid.cfg", "-1.5", "moveUp")));
+}
+
 TEST(PolicyFileTest, TheShippedPoliciesRead)
 {
   const DefenderPolicy policy = PolicyFile::read(std::string(MCSDA_SOURCE_DIR) + "/Config/Policies/mcsdaDefender.cfg");

@@ -33,8 +33,9 @@ public:
   static constexpr int ownTeam = 5;
   static constexpr int opponentTeam = 7;
 
-  /** A robot with a player number in a scenario, in the playing state, not just unpenalised. */
-  explicit BaselineRobot(int number, const std::string& scenario = "Default") : robot(settingsFor(number, scenario), std::string(MCSDA_SOURCE_DIR) + "/Config")
+  /** A robot with a player number in a scenario (of a configuration folder), in the playing state, not just unpenalised. */
+  explicit BaselineRobot(int number, const std::string& scenario = "Default", const std::string& configDirectory = std::string(MCSDA_SOURCE_DIR) + "/Config")
+    : robot(settingsFor(number, scenario), configDirectory)
   {
     robot.get<OwnTeamInfo>("OwnTeamInfo").teamNumber = ownTeam;
     robot.get<OpponentTeamInfo>("OpponentTeamInfo").teamNumber = opponentTeam;

@@ -8,8 +8,10 @@
  */
 
 #include "Unit/Modules/BehaviorControl/BaselineTestSupport.h"
+#include "Unit/TemporaryFolder.h"
 #include "Representations/BehaviorControl/DefenderAction.h"
 #include <gtest/gtest.h>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -90,4 +92,27 @@ TEST(MCSDADefenderCardTest, TheScenarioIsTheDefaultDeckWithTheDefenderCardReplac
   for(std::size_t at = replaced.find("BaselineDefenderCard"); at != std::string::npos; at = replaced.find("BaselineDefenderCard"))
     replaced.replace(at, std::string("BaselineDefenderCard").size(), "MCSDADefenderCard");
   EXPECT_EQ(decks(mcsda), replaced);
+}
+
+TEST(MCSDADefenderCardTest, AnInvalidPolicyIsReportedAndNotFollowed)
+{
+  // The shipped configuration with a policy that would move left everywhere, but for its NaN threshold.
+  const TemporaryFolder folder;
+  std::filesystem::copy(std::string(MCSDA_SOURCE_DIR) + "/Config", folder.path("Config"), std::filesystem::copy_options::recursive);
+  std::ofstream(folder.path("Config/Policies/mcsdaDefender.cfg"), std::ios::trunc)
+    << "name = \"bad\";\niteration = 0;\ntrees = [{nodes = [{feature = 3; threshold = nan; below = 1; above = 2; action = stand;},"
+       "{feature = -1; threshold = 0; below = 0; above = 0; action = moveLeft;}, {feature = -1; threshold = 0; below = 0; above = 0; action = moveLeft;}];}];\n";
+  testing::internal::CaptureStderr();
+  BaselineRobot defender(2, "MCSDA", folder.path("Config"));
+  defender.setPose(Pose2f(0.f, -2000.f, 0.f));
+  defender.seeBall(Vector2f(0.f, 2000.f));
+  defender.play();
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_NE(errors.find("Error: DefenderPolicyProvider: Policies/mcsdaDefender.cfg: invalid policy: tree 0 node 0: threshold nan must be finite; the defender stands instead"),
+    std::string::npos)
+    << errors;
+  // The card still plays for the defender, but it stands (facing the ball) instead of acting on the policy.
+  EXPECT_EQ(defender.card(), "MCSDADefenderCard/followPolicy");
+  EXPECT_EQ(defender.robot.get<DefenderAction>("DefenderAction").chosenAction, DefenderAction::stand);
+  EXPECT_EQ(defender.motion().motion, MotionRequest::stand);
 }

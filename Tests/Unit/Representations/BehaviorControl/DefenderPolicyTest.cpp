@@ -8,6 +8,7 @@
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Tools/Streams/InStreams.h"
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace
 {
@@ -79,7 +80,7 @@ TEST(DefenderPolicyTest, CheckNamesWhatIsWrong)
   policy.trees.resize(1);
   EXPECT_EQ(policy.check(), "tree 0 has no nodes");
   policy.trees[0].nodes = {split(6, 0.f, 1, 2), leaf(DefenderAction::stand), leaf(DefenderAction::stand)};
-  EXPECT_EQ(policy.check(), "tree 0 node 0: feature 6 does not exist (0 .. 5)");
+  EXPECT_EQ(policy.check(), "tree 0 node 0: feature 6 does not exist (-1 for a leaf, 0 .. 5)");
   policy.trees[0].nodes = {split(1, 0.f, 1, 2), split(0, 0.f, 0, 2), leaf(DefenderAction::stand)};
   EXPECT_EQ(policy.check(), "tree 0 node 1: child 0 must be after the node and inside the tree (3 nodes)");
   policy.trees[0].nodes = {split(1, 0.f, 1, 3), leaf(DefenderAction::stand), leaf(DefenderAction::stand)};
@@ -87,6 +88,26 @@ TEST(DefenderPolicyTest, CheckNamesWhatIsWrong)
   // A malformed tree never loops or reads outside: the walk stops, and the tree does not vote.
   policy.trees[0].nodes = {split(1, 0.f, 0, 0)};
   EXPECT_EQ(policy.decide(state(0, 0, 0, 0)), DefenderAction::stand);
+}
+
+TEST(DefenderPolicyTest, CheckRefusesNonFiniteThresholdsUnknownActionsAndFeatures)
+{
+  DefenderPolicy policy;
+  policy.trees.resize(1);
+  policy.trees[0].nodes = {split(0, std::numeric_limits<float>::quiet_NaN(), 1, 2), leaf(DefenderAction::stand), leaf(DefenderAction::moveUp)};
+  EXPECT_EQ(policy.check(), "tree 0 node 0: threshold nan must be finite");
+  policy.trees[0].nodes[0].threshold = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(policy.check(), "tree 0 node 0: threshold inf must be finite");
+  policy.trees[0].nodes[0].threshold = -std::numeric_limits<float>::infinity();
+  EXPECT_EQ(policy.check(), "tree 0 node 0: threshold -inf must be finite");
+  policy.trees[0].nodes[0].threshold = 0.f;
+  EXPECT_EQ(policy.check(), "");
+  policy.trees[0].nodes[2].action = static_cast<DefenderAction::Action>(DefenderAction::numOfActions);
+  EXPECT_EQ(policy.check(), "tree 0 node 2: action 5 does not exist (0 .. 4)");
+  EXPECT_EQ(policy.decide(state(1, 0, 0, 0)), DefenderAction::stand) << "a leaf with an unknown action does not vote";
+  policy.trees[0].nodes[2] = leaf(DefenderAction::moveUp);
+  policy.trees[0].nodes[0].feature = -2;
+  EXPECT_EQ(policy.check(), "tree 0 node 0: feature -2 does not exist (-1 for a leaf, 0 .. 5)");
 }
 
 TEST(DefenderPolicyTest, ReadsFromCfgAndTheShippedPolicyIsValid)

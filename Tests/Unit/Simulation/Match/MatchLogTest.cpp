@@ -11,6 +11,9 @@
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Match/MatchLogWriter.h"
 #include "Simulation/World/SimEvent.h"
+#include "Representations/BehaviorControl/BehaviorStatus.h"
+#include "Representations/BehaviorControl/DefenderAction.h"
+#include "Representations/MotionControl/MotionRequest.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstring>
@@ -66,7 +69,7 @@ namespace
     frame.timeRemaining = 600000 - i * 33 - (i % 7 == 0 ? 700000 : 0);
     frame.ballX = 4500.f * std::sin(0.01f * i);
     frame.ballY = i % 11 == 0 ? -0.f : 3000.f * std::cos(0.013f * i);
-    frame.ballVx = i % 13 == 0 ? std::numeric_limits<float>::infinity() : 0.5f * i;
+    frame.ballVx = i % 13 == 0 ? std::numeric_limits<float>::max() : 0.5f * i;
     frame.ballVy = -1e-30f * i;
     for(std::size_t r = 0; r < robots; ++r)
     {
@@ -75,10 +78,10 @@ namespace
       robot.y = -static_cast<float>(i * r);
       robot.rotation = std::fmod(0.1f * static_cast<float>(i + r), 6.28f) - 3.14f;
       robot.phase = static_cast<std::uint8_t>((i + r) % 4);
-      robot.penalty = static_cast<std::uint8_t>((i + r) % 16);
-      robot.motion = static_cast<std::uint8_t>((i * 3 + r) % 9);
-      robot.activity = static_cast<std::uint8_t>((i + r * 7) % 200);
-      robot.action = static_cast<std::int8_t>(static_cast<int>((i + r) % 8) - 1);
+      robot.penalty = static_cast<std::uint8_t>((i + r) % 12 < 10 ? (i + r) % 12 : (i + r) % 12 + 4); // 0 .. 9, 14, 15
+      robot.motion = static_cast<std::uint8_t>((i * 3 + r) % MotionRequest::numOfMotions);
+      robot.activity = static_cast<std::uint8_t>((i + r * 7) % BehaviorStatus::numOfActivitys);
+      robot.action = static_cast<std::int8_t>(static_cast<int>((i + r) % (DefenderAction::numOfActions + 1)) - 1);
       robot.headPan = 0.001f * static_cast<float>(i) - static_cast<float>(r);
       robot.skill = (i + r) % 5 == 0 ? "" : (i + r) % 5 == 1 ? "WalkToPoint"
                                                              : "GoToBallAndKick" + std::to_string(r);
@@ -87,12 +90,13 @@ namespace
     return frame;
   }
 
-  MatchLogEvent makeEvent(int i)
+  /** Event i of a match of robots robots. */
+  MatchLogEvent makeEvent(int i, int robots)
   {
     MatchLogEvent event;
     event.time = static_cast<std::uint32_t>(i * 97);
     event.type = static_cast<std::uint8_t>(i % 9);
-    event.robot = static_cast<std::int8_t>(i % 11 - 1);
+    event.robot = static_cast<std::int8_t>(i % (robots + 1) - 1);
     event.team = static_cast<std::int8_t>(i % 3 - 1);
     event.detail = i % 2 ? -i : i * 100000;
     event.x = -4500.f + static_cast<float>(i);
@@ -122,7 +126,7 @@ namespace
                                                       : 0);
           ++e)
       {
-        match.events.push_back(makeEvent(static_cast<int>(match.events.size())));
+        match.events.push_back(makeEvent(static_cast<int>(match.events.size()), robots));
         match.eventsAfterFrame.push_back(static_cast<std::size_t>(i + 1));
       }
     }
@@ -331,7 +335,7 @@ TEST(MatchLogTest, IdenticalInputGivesIdenticalFiles)
 
 TEST(MatchLogTest, BytesAreAsDocumented)
 {
-  // Docs/MatchLog.md: a header without robots and strings is 37 bytes of payload, an event 19,
+  // Docs/MatchLog.md: a header without robots and strings is 41 bytes of payload, an event 19,
   // the end 14; every record is type, length, payload, CRC-32 of the three.
   const TemporaryFolder files;
   MatchLogHeader header;
@@ -353,21 +357,21 @@ TEST(MatchLogTest, BytesAreAsDocumented)
     writer.close(0x0A0B0C0D, score);
   }
   const Bytes log = readBytes(files.path("bytes.log"));
-  ASSERT_EQ(log.size(), 12u + (9 + 37) + (9 + 19) + (9 + 14));
-  EXPECT_EQ(log.substr(0, 12), Bytes("MCSDALOG\x01\x00\x00\x00", 12));
-  const Bytes headerRecord = log.substr(12, 46);
-  EXPECT_EQ(headerRecord.substr(0, 5), Bytes("\x01\x25\x00\x00\x00", 5));
+  ASSERT_EQ(log.size(), 12u + (9 + 41) + (9 + 19) + (9 + 14));
+  EXPECT_EQ(log.substr(0, 12), Bytes("MCSDALOG\x02\x00\x00\x00", 12));
+  const Bytes headerRecord = log.substr(12, 50);
+  EXPECT_EQ(headerRecord.substr(0, 5), Bytes("\x01\x29\x00\x00\x00", 5));
   EXPECT_EQ(headerRecord.substr(5, 8), Bytes("\x88\x77\x66\x55\x44\x33\x22\x11", 8));
-  EXPECT_EQ(headerRecord.substr(13, 8), Bytes(8, '\0')); // Two empty strings.
-  EXPECT_EQ(headerRecord.substr(21, 12), Bytes("\x0a\x00\x00\x00\x1e\x00\x00\x00\xc0\x27\x09\x00", 12)); // 10 ms, 30 Hz, 600000 ms
-  EXPECT_EQ(headerRecord.substr(33, 9), Bytes("\x02\x01\x04\x03\x00\x00\x00\x00\x00", 9)); // Team numbers, 0 robots, empty created.
-  EXPECT_EQ(headerRecord.substr(42), u32(Crc32::compute(headerRecord.data(), 42)));
-  const Bytes eventRecord = log.substr(58, 28);
+  EXPECT_EQ(headerRecord.substr(13, 12), Bytes(12, '\0')); // Two empty strings, the scene's CRC-32 0 (unknown).
+  EXPECT_EQ(headerRecord.substr(25, 12), Bytes("\x0a\x00\x00\x00\x1e\x00\x00\x00\xc0\x27\x09\x00", 12)); // 10 ms, 30 Hz, 600000 ms
+  EXPECT_EQ(headerRecord.substr(37, 9), Bytes("\x02\x01\x04\x03\x00\x00\x00\x00\x00", 9)); // Team numbers, 0 robots, empty created.
+  EXPECT_EQ(headerRecord.substr(46), u32(Crc32::compute(headerRecord.data(), 46)));
+  const Bytes eventRecord = log.substr(62, 28);
   EXPECT_EQ(eventRecord.substr(0, 24), Bytes("\x03\x13\x00\x00\x00"
                                              "\x04\x03\x02\x01\x01\x03\xff\xfe\xff\xff\xff\x00\x00\x80\x3f\x00\x00\x20\xc0",
                                          24));
   EXPECT_EQ(eventRecord.substr(24), u32(Crc32::compute(eventRecord.data(), 24)));
-  const Bytes end = log.substr(86);
+  const Bytes end = log.substr(90);
   EXPECT_EQ(end.substr(0, 19), Bytes("\x04\x0e\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x0d\x0c\x0b\x0a\x07\x09", 19));
   EXPECT_EQ(end.substr(19), u32(Crc32::compute(end.data(), 19)));
 }
@@ -716,7 +720,7 @@ TEST(MatchLogReaderTest, MalformedPayloadsAreNamed)
     frameWhere + "the frame payload (" + std::to_string(frame.size() + 3) + " bytes) has 3 bytes after its 2 robots");
 
   // Fixed-size payloads of the wrong size.
-  check(fileHeader() + headerRecord + makeRecord(MatchLogFormat::eventRecord, payloadOf(makeEvent(1)) + "x") + endRecord(0, 1), frameAt + 5,
+  check(fileHeader() + headerRecord + makeRecord(MatchLogFormat::eventRecord, payloadOf(makeEvent(1, 2)) + "x") + endRecord(0, 1), frameAt + 5,
     frameWhere + "the event payload has 20 bytes instead of 19");
   check(fileHeader() + headerRecord + makeRecord(MatchLogFormat::endRecord, Bytes(13, '\0')), frameAt + 5,
     frameWhere + "the end payload has 13 bytes instead of 14");
@@ -770,7 +774,7 @@ TEST(MatchLogCommandTest, InfoPrintsTheSummary)
   const auto add = [&](SimEvent::Type type, std::size_t count) {
     for(std::size_t i = 0; i < count; ++i)
     {
-      MatchLogEvent event = makeEvent(static_cast<int>(match.events.size()));
+      MatchLogEvent event = makeEvent(static_cast<int>(match.events.size()), 10);
       event.type = type;
       match.events.push_back(event);
       match.eventsAfterFrame.push_back(20);
@@ -787,7 +791,7 @@ TEST(MatchLogCommandTest, InfoPrintsTheSummary)
   std::string out, err;
   ASSERT_EQ(runLog({"info", files.path("match.log")}, out, err), 0) << err;
   EXPECT_EQ(err, "");
-  for(const std::string& line : {files.path("match.log") + ": match log, format version 1, " + std::to_string(fs::file_size(files.path("match.log"))) + " bytes\n",
+  for(const std::string& line : {files.path("match.log") + ": match log, format version 2, " + std::to_string(fs::file_size(files.path("match.log"))) + " bytes\n",
         std::string("seed: 81985529216486895\n"), std::string("scene: Config/Scenes/Game5vs5.ros2\n"), std::string("robots: 5 + 5\n"),
         std::string("team 1 (team number 5): 5 robots, scenario Default\n"), std::string("team 2 (team number 65535): 5 robots, scenarios DirectAttack, Default\n"),
         std::string("  robot21: team 2 player 1, colour blue, scenario DirectAttack\n"), std::string("frames: 36\n"), std::string("duration: 0:20:34 (match time)\n"),
