@@ -83,9 +83,9 @@ TEST(MatchLogPathsTest, AMovedProjectIsFoundBelowTheLogsFolders)
   const std::string log = moved.path("logs/today/match.log");
   const std::vector<std::string> roots = MatchLogPaths::roots(log, {});
   std::string warning = "not set";
-  EXPECT_EQ(fs::weakly_canonical(MatchLogPaths::scene(log, header, roots, "", warning)), fs::weakly_canonical(moved.path("Config/Scenes/Game.ros2")));
+  EXPECT_EQ(fs::weakly_canonical(MatchLogPaths::scene(log, header, roots, "", warning)).string(), fs::weakly_canonical(moved.path("Config/Scenes/Game.ros2")).string());
   EXPECT_EQ(warning, "");
-  EXPECT_EQ(fs::weakly_canonical(MatchLogPaths::configDirectory(log, header, roots, "")), fs::weakly_canonical(moved.path("Config")));
+  EXPECT_EQ(fs::weakly_canonical(MatchLogPaths::configDirectory(log, header, roots, "")).string(), fs::weakly_canonical(moved.path("Config")).string());
   // Given options are taken as they are.
   EXPECT_EQ(MatchLogPaths::scene(log, header, roots, "other.ros2", warning), "other.ros2");
   EXPECT_EQ(MatchLogPaths::configDirectory(log, header, roots, "OtherConfig"), "OtherConfig");
@@ -99,14 +99,14 @@ TEST(MatchLogPathsTest, ADifferentSceneIsToldByItsChecksum)
   const std::string log = moved.path("match.log");
   std::string warning;
   const std::string scene = MatchLogPaths::scene(log, header, MatchLogPaths::roots(log, {}), "", warning);
-  EXPECT_EQ(fs::weakly_canonical(scene), fs::weakly_canonical(moved.path("Config/Scenes/Game.ros2")));
+  EXPECT_EQ(fs::weakly_canonical(scene).string(), fs::weakly_canonical(moved.path("Config/Scenes/Game.ros2")).string());
   EXPECT_NE(warning.find("differs from the scene the log was recorded with"), std::string::npos) << warning;
   EXPECT_NE(warning.find("pass --scene FILE"), std::string::npos) << warning;
 
   // The recorded scene is preferred where another root has it.
   makeProject(other.root());
   const std::string same = MatchLogPaths::scene(log, header, MatchLogPaths::roots(log, {other.root().string()}), "", warning);
-  EXPECT_EQ(fs::weakly_canonical(same), fs::weakly_canonical(other.path("Config/Scenes/Game.ros2")));
+  EXPECT_EQ(fs::weakly_canonical(same).string(), fs::weakly_canonical(other.path("Config/Scenes/Game.ros2")).string());
   EXPECT_EQ(warning, "");
 }
 
