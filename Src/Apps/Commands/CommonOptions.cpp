@@ -6,11 +6,9 @@
 #include "Platform/File.h"
 #include "Scenarios.h"
 #include "Simulation/Match/Match.h"
-#include "Simulation/Match/MatchLogPaths.h"
 #include <iostream>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 namespace
 {
@@ -64,11 +62,6 @@ std::string CommonOptions::configDirectory(const std::string& given)
   if(File::exists("Config/settings.cfg"))
     return "Config";
   return std::string(MCSDA_SOURCE_DIR) + "/Config";
-}
-
-std::vector<std::string> CommonOptions::logRoots(const std::string& logPath)
-{
-  return MatchLogPaths::roots(logPath, {".", std::filesystem::absolute(configDirectory("")).parent_path().string()});
 }
 
 void CommonOptions::addScene(CLI::App& app, std::string& scene)

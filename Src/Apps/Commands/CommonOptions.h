@@ -13,7 +13,6 @@
 #include <functional>
 #include <limits>
 #include <string>
-#include <vector>
 
 struct MatchSetup;
 
@@ -30,12 +29,6 @@ namespace CommonOptions
 
   /** The configuration folder: the given one, else ./Config, else the source tree's Config. */
   std::string configDirectory(const std::string& given);
-
-  /**
-   * Where a match log's scene and configuration folder are looked for (MatchLogPaths): the log's
-   * folder and those above it, the current folder, the project root of configDirectory("").
-   */
-  std::vector<std::string> logRoots(const std::string& logPath);
 
   /** --scene FILE: the SimRobot scene; "" stands for sceneFile's default. */
   void addScene(CLI::App& app, std::string& scene);

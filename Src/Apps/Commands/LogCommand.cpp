@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "CommonOptions.h"
+#include "LogRoots.h"
 #include "Results.h"
 #include "Learning/SearchLog/SearchLog.h"
 #include "Learning/SearchLog/SearchSummary.h"
@@ -57,7 +58,7 @@ namespace
   Here locate(const std::string& file, const MatchLogHeader& header)
   {
     Here here;
-    const std::vector<std::string> roots = CommonOptions::logRoots(file);
+    const std::vector<std::string> roots = LogRoots::of(file);
     try
     {
       here.scene = MatchLogPaths::scene(file, header, roots, "", here.sceneProblem);

@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "CommonOptions.h"
+#include "LogRoots.h"
 #include "Interruption.h"
 #include "Progress.h"
 #include "Results.h"
@@ -144,7 +145,7 @@ namespace
       std::cerr << options.log << ": --searches, but the log holds no MCSDA searches (mcsda train --log or mcsda match --search records them)\n";
       return CommandLine::badInput;
     }
-    const std::vector<std::string> roots = CommonOptions::logRoots(options.log);
+    const std::vector<std::string> roots = LogRoots::of(options.log);
     std::string warning;
     const std::string scene = MatchLogPaths::scene(options.log, log.header, roots, options.scene, warning);
     const std::string configDirectory = MatchLogPaths::configDirectory(options.log, log.header, roots, options.config);
@@ -196,8 +197,8 @@ namespace
                              ->type_name("N");
     app.add_flag_callback(
       "--no-overlay", [options] { options->picture.overlay = false; }, "the rendered scene only");
-    app.add_option("--scene", options->scene, "the scene (default: the log's)")->type_name("FILE");
-    app.add_option("--config", options->config, "configuration folder for the field dimensions (default: the log's)")->type_name("DIR");
+    app.add_option("--scene", options->scene, "the scene (default: the log's, looked for below the log's folders, ./ and the source tree)")->type_name("FILE");
+    app.add_option("--config", options->config, "configuration folder for the field dimensions (default: the log's, looked for as the scene)")->type_name("DIR");
     CommonOptions::addQuiet(app, options->quiet);
     return [options, samples](const std::vector<std::string>&) { return run(*options, samples->count() > 0); };
   }

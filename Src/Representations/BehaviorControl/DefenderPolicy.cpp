@@ -35,6 +35,10 @@ DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features) 
   return best;
 }
 
+// The one statement of a valid policy, for every reader (PolicyFile, policy info, the trainer's
+// checkpoints, the plugin's provider): each node a leaf (feature -1) with an existing action, or
+// an inner node with an existing feature, a finite threshold and both children after it and
+// inside the tree (so no walk loops).
 std::string DefenderPolicy::check() const
 {
   if(trees.empty())

@@ -39,9 +39,7 @@ STREAMABLE(DefenderPolicy,
   DefenderAction::Action decide(const DefenderFeatures& features) const;
 
   /**
-   * Checks every node: a feature index of 0 .. count - 1 (or -1 for a leaf), a finite threshold,
-   * children after the node and inside the tree (so no cycles), a leaf's action one of the actions.
-   * The one statement of what a valid policy is, for the trainer, the commands and the plugin.
+   * Checks the structure (feature indices, child indices, no cycles).
    * @return An empty string if the policy is valid, else what is wrong.
    */
   std::string check() const,
