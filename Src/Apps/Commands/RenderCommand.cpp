@@ -7,6 +7,7 @@
 
 #include "CommandLine.h"
 #include "CommonOptions.h"
+#include "LogRoots.h"
 #include "Interruption.h"
 #include "Progress.h"
 #include "Results.h"
@@ -14,6 +15,7 @@
 #include "Rendering/ReplayRenderer.h"
 #include "Rendering/SearchOverlay.h"
 #include "Rendering/VideoEncoder.h"
+#include "Simulation/Match/MatchLogPaths.h"
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/SimModel.h"
@@ -143,8 +145,13 @@ namespace
       std::cerr << options.log << ": --searches, but the log holds no MCSDA searches (mcsda train --log or mcsda match --search records them)\n";
       return CommandLine::badInput;
     }
-    const std::string configDirectory = CommonOptions::configDirectory(options.config.empty() ? log.header.configDirectory : options.config);
-    const SceneModel sceneModel = SceneLoader::load(options.scene.empty() ? log.header.scene : options.scene);
+    const std::vector<std::string> roots = LogRoots::of(options.log);
+    std::string warning;
+    const std::string scene = MatchLogPaths::scene(options.log, log.header, roots, options.scene, warning);
+    const std::string configDirectory = MatchLogPaths::configDirectory(options.log, log.header, roots, options.config);
+    if(!warning.empty())
+      std::cerr << "mcsda render: warning: " << warning << "\n";
+    const SceneModel sceneModel = SceneLoader::load(scene);
     const SimModel model = SimModel::build(sceneModel, configDirectory);
     const std::string cameraError = ReplayRenderer::cameraError(RenderScene::build(sceneModel), options.picture.camera);
     if(!cameraError.empty())
@@ -190,8 +197,8 @@ namespace
                              ->type_name("N");
     app.add_flag_callback(
       "--no-overlay", [options] { options->picture.overlay = false; }, "the rendered scene only");
-    app.add_option("--scene", options->scene, "the scene (default: the log's)")->type_name("FILE");
-    app.add_option("--config", options->config, "configuration folder for the field dimensions (default: the log's)")->type_name("DIR");
+    app.add_option("--scene", options->scene, "the scene (default: the log's, looked for below the log's folders, ./ and the source tree)")->type_name("FILE");
+    app.add_option("--config", options->config, "configuration folder for the field dimensions (default: the log's, looked for as the scene)")->type_name("DIR");
     CommonOptions::addQuiet(app, options->quiet);
     return [options, samples](const std::vector<std::string>&) { return run(*options, samples->count() > 0); };
   }
