@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # mcsda render on a real match log: the replay is an H.264 MP4 (yuv420p, as browsers play it) with
 # the expected frame count, size and duration (ffprobe), a PNG still has the asked size, and bad
-# input (a missing or corrupted log, an unknown camera, an odd size, an unwritable output path)
+# input (a missing or corrupted log, an unknown camera, an odd size for a video or a still, a --png
+# time after the log's end, an unwritable output path)
 # gives a clear message, a non-zero exit code and no video left behind.
 # Usage: renderReplay.sh MCSDA CONFIG_DIR WORK_DIR
 set -euo pipefail
@@ -32,7 +33,10 @@ expect 2 "missing.log: byte 0: cannot open" "$MCSDA" render missing.log --out a.
 head -c 2000 match.log > cut.log
 expect 2 "cut.log: byte" "$MCSDA" render cut.log --out a.mp4
 expect 2 "unknown camera 'sky'" "$MCSDA" render match.log --camera sky --out a.mp4
-expect 2 "must be even" "$MCSDA" render match.log --size 321x240 --out a.mp4
+expect 2 "321x240 is not WxH with each side even" "$MCSDA" render match.log --size 321x240 --out a.mp4
+expect 2 "321x240 is not WxH with each side even" "$MCSDA" render match.log --size 321x240 --png 6 --out odd.png
+expect 2 "^mcsda render: --png 99999: must be within the log's [0-9]* frames, " "$MCSDA" render match.log --png 99999 --out late.png
+[ ! -e odd.png ] && [ ! -e late.png ] || fail "a still was written for bad input"
 expect 1 "cannot write" "$MCSDA" render match.log --from 5 --to 6 --out /proc/replay.mp4
 expect 2 "^mcsda render: unknown option --colour (see mcsda render --help)$" "$MCSDA" render match.log --colour red
 [ ! -e a.mp4 ] || fail "a video was written for bad input"

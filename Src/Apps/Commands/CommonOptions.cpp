@@ -19,12 +19,22 @@ namespace
     return text;
   }
 
-  /** Parses "WxH" with W and H from 16 to 8192. */
+  /** The sides of a picture: even (H.264 needs it, and a PNG is one of a video's frames), in [minSide, maxSide]. */
+  constexpr int minSide = 16, maxSide = 8192;
+
+  bool isSide(int side)
+  {
+    return side >= minSide && side <= maxSide && side % 2 == 0;
+  }
+
+  const std::string sideRule = "each side even and in [" + std::to_string(minSide) + ", " + std::to_string(maxSide) + "]";
+
+  /** Parses "WxH" with W and H sides (isSide). */
   bool parseSize(const std::string& text, int& width, int& height)
   {
     int w = 0, h = 0;
     char end = 0;
-    if(std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &end) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+    if(std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &end) != 2 || !isSide(w) || !isSide(h))
       return false;
     width = w;
     height = h;
@@ -123,12 +133,12 @@ void CommonOptions::addPicture(CLI::App& app, std::string& camera, int& width, i
     ->capture_default_str()
     ->type_name("C");
   app.add_option_function<std::string>(
-       "--size", [&width, &height](const std::string& text) { parseSize(text, width, height); }, "picture size, each side in [16, 8192], even for videos (default " + std::to_string(width) + "x" + std::to_string(height) + ")")
+       "--size", [&width, &height](const std::string& text) { parseSize(text, width, height); }, "picture size, " + sideRule + " (default " + std::to_string(width) + "x" + std::to_string(height) + ")")
     ->check(accepts([](const std::string& text) {
       int w = 0, h = 0;
       return parseSize(text, w, h);
     },
-      "WxH with each side in [16, 8192]"))
+      "WxH with " + sideRule))
     ->type_name("WxH");
 }
 

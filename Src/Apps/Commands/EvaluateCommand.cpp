@@ -25,7 +25,8 @@ namespace
     "for the baseline policy and for each POLICY, the defender of the learner team playing with that\n"
     "policy, and compares each POLICY with the baseline match by match: the defender's average\n"
     "normalised reward (Eq. 2) with the 95 % confidence interval of the difference, the defender's and\n"
-    "the team's interceptions, goals scored and conceded.\n";
+    "the team's interceptions, goals scored and conceded. The intervals are Student t intervals from 2\n"
+    "or more matches (n/a from 1, and no verdict), clipped to the reward's bounds (marked *).\n";
 
   struct Options
   {
@@ -59,27 +60,40 @@ namespace
       summary.decisions += results[s].decisions;
       summary.followed += results[s].followed;
     }
-    summary.reward = PolicyEvaluation::interval(rewards);
-    summary.difference = PolicyEvaluation::interval(differences);
+    summary.reward = PolicyEvaluation::interval(rewards, PolicyEvaluation::rewardBounds);
+    summary.difference = PolicyEvaluation::interval(differences, PolicyEvaluation::rewardDifferenceBounds);
     return summary;
   }
 
+  /** low and high are null without an interval. */
   nlohmann::json json(const MeanInterval& interval)
   {
-    return {{"mean", interval.mean}, {"low", interval.low}, {"high", interval.high}};
+    const auto bound = [&interval](double value) { return interval.hasInterval ? nlohmann::json(value) : nlohmann::json(nullptr); };
+    return {{"mean", interval.mean}, {"low", bound(interval.low)}, {"high", bound(interval.high)}, {"clipped", interval.clipped}};
   }
 
-  /** "higher than", "lower than" or "not different from". */
-  const char* comparison(const MeanInterval& difference)
+  /** "[low, high]" (with * if clipped to the quantity's bounds) or "n/a (1 match)". */
+  std::string interval(const MeanInterval& interval, const char* format)
   {
-    return difference.low > 0.0 ? "higher than" : difference.high < 0.0 ? "lower than"
-                                                                        : "not different from";
+    if(!interval.hasInterval)
+      return "n/a (" + Figures::count(interval.count, "match", "matches") + ")";
+    return Figures::format(format, interval.low, interval.high) + (interval.clipped ? "*" : "");
+  }
+
+  /** What the interval of the difference says about the policy against the baseline. */
+  std::string verdict(const MeanInterval& difference)
+  {
+    if(!difference.hasInterval)
+      return "no verdict from " + Figures::count(difference.count, "match", "matches") + " (a confidence interval needs 2 or more)";
+    return difference.low > 0.0 ? "the reward is higher than the baseline's (95 % CI of the difference above zero)"
+      : difference.high < 0.0   ? "the reward is lower than the baseline's (95 % CI of the difference below zero)"
+                                : "the reward is not different from the baseline's (95 % CI of the difference includes zero)";
   }
 
   void printRow(Results& results, const std::string& name, const Summary& summary, bool baseline, bool search)
   {
-    const std::string difference = baseline ? "" : Figures::format("%+.4f [%+.4f, %+.4f]", summary.difference.mean, summary.difference.low, summary.difference.high);
-    results.print("%-40s %8.4f [%.4f, %.4f] %24s %9.1f %9.1f %6d %6d", name.c_str(), summary.reward.mean, summary.reward.low, summary.reward.high, difference.c_str(),
+    const std::string difference = baseline ? "" : Figures::format("%+.4f ", summary.difference.mean) + interval(summary.difference, "[%+.4f, %+.4f]");
+    results.print("%-40s %8.4f %-19s %26s %9.1f %9.1f %6d %6d", name.c_str(), summary.reward.mean, interval(summary.reward, "[%.4f, %.4f]").c_str(), difference.c_str(),
       summary.defenderInterceptions, summary.teamInterceptions, summary.scored, summary.conceded);
     if(search)
       results.print("  %6.1f %%", 100.0 * summary.followed / std::max(1, summary.decisions));
@@ -114,7 +128,7 @@ namespace
     const unsigned long long first = options.setup.seed, last = first + static_cast<unsigned long long>(options.matches) - 1;
     out.print("%s per policy (seeds %llu-%llu) of %s against %s; the defender's average normalised reward\n", Figures::count(options.matches, "match", "matches").c_str(), first, last,
       options.setup.scenarios[0].c_str(), options.setup.scenarios[1].c_str());
-    out.print("%-40s %8s %19s %24s %9s %9s %6s %6s%s\n", "policy", "reward", "95 % CI", "difference to baseline", "def.int.", "team int.", "scored", "conc.", options.search ? "  follows" : "");
+    out.print("%-40s %8s %-19s %26s %9s %9s %6s %6s%s\n", "policy", "reward", "95 % CI", "difference to baseline", "def.int.", "team int.", "scored", "conc.", options.search ? "  follows" : "");
     nlohmann::json rows = nlohmann::json::array();
     for(std::size_t p = 0; p < policies.size(); ++p)
     {
@@ -128,13 +142,17 @@ namespace
         row["searches"] = {{"decisions", summary.decisions}, {"followed", summary.followed}};
       rows.push_back(row);
     }
-    for(std::size_t p = 1; p < policies.size(); ++p)
+    bool clipped = false;
+    for(std::size_t p = 0; p < policies.size(); ++p)
     {
-      const MeanInterval difference = summarise(results[p], results[0]).difference;
-      out.print("%s: the reward is %s the baseline's (95 %% CI of the difference %s zero)\n", options.policies[p - 1].c_str(), comparison(difference),
-        difference.low > 0.0 ? "above" : difference.high < 0.0 ? "below"
-                                                               : "includes");
+      const Summary summary = summarise(results[p], results[0]);
+      clipped = clipped || summary.reward.clipped || (p > 0 && summary.difference.clipped);
+      if(p > 0)
+        out.print("%s: %s\n", options.policies[p - 1].c_str(), verdict(summary.difference).c_str());
     }
+    if(clipped)
+      out.print("*: the t-interval passes a bound of the quantity and is clipped to it (reward [%g, %g], difference [%g, %g])\n", PolicyEvaluation::rewardBounds.lowest,
+        PolicyEvaluation::rewardBounds.highest, PolicyEvaluation::rewardDifferenceBounds.lowest, PolicyEvaluation::rewardDifferenceBounds.highest);
     if(options.search)
       out.print("follows: of the defender's decisions searched (each feasible action by K rollouts), the share in which it chose the best action\n");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

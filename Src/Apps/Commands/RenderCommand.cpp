@@ -70,7 +70,13 @@ namespace
 
   int still(const Options& options, const MatchLog& log, const std::vector<MatchLogSearch>& searches, ReplayRenderer& renderer)
   {
-    const double time = std::clamp(options.png * 1000.0, static_cast<double>(log.frames.front().time), static_cast<double>(log.frames.back().time));
+    const double time = options.png * 1000.0, first = log.frames.front().time, last = log.frames.back().time;
+    if(time < first || time > last)
+    {
+      std::cerr << "mcsda render: --png " << Figures::format("%g", options.png) << ": must be within the log's " << Figures::count(static_cast<long long>(log.frames.size()), "frame", "frames")
+                << ", " << Figures::format("%.3f", first / 1000.0) << " s to " << Figures::format("%.3f", last / 1000.0) << " s\n";
+      return CommandLine::badInput;
+    }
     const cv::Mat& image = renderer.render(frameAt(log.frames, time), 0.f, SearchOverlay::at(searches, time));
     const std::string temporary = options.out + ".part.png";
     if(!cv::imwrite(temporary, image))
@@ -163,11 +169,6 @@ namespace
       options.picture.samples = isStill ? 4 : 1;
     if(options.out.empty())
       options.out = isStill ? "replay.png" : "replay.mp4";
-    if(!isStill && (options.picture.width % 2 || options.picture.height % 2))
-    {
-      std::cerr << "mcsda render: --size: the video size must be even for H.264 (" << options.picture.width << "x" << options.picture.height << ")\n";
-      return CommandLine::badInput;
-    }
     return CommandLine::runLoading("mcsda render", [&] { return render(options); });
   }
 

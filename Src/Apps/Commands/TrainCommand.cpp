@@ -81,30 +81,56 @@ namespace
     return true;
   }
 
-  /** Resumes the checkpoint or starts from the demonstrations; false (and the message printed) if either is bad. */
-  bool begin(MCSDATrainer& trainer, const Options& options, const std::set<int>& save, const std::string& checkpointFile)
+  /** Goes on from the checkpoint; false (and the message printed) if it is bad, of another training or of more iterations than asked for. */
+  bool resume(MCSDATrainer& trainer, const Options& options, const MCSDAParameters& parameters, const std::string& checkpointFile)
+  {
+    TrainerCheckpoint checkpoint;
+    try
+    {
+      checkpoint = TrainerCheckpointFile::read(checkpointFile);
+    }
+    catch(const DatasetError& error)
+    {
+      std::cerr << error.what() << "\n";
+      return false;
+    }
+    std::vector<DefenderSample> demonstrations;
+    try
+    {
+      demonstrations = DefenderDataset::read(options.demonstrations);
+    }
+    catch(const DatasetError& error)
+    {
+      std::cerr << "mcsda train: resuming " << checkpointFile << " needs the demonstrations it was made from (--demonstrations): " << error.what() << "\n";
+      return false;
+    }
+    try
+    {
+      trainer.resume(checkpoint, demonstrations, options.demonstrations);
+    }
+    catch(const std::runtime_error& error)
+    {
+      std::cerr << checkpointFile << ": " << error.what() << " (use --fresh to start again)\n";
+      return false;
+    }
+    if(trainer.iteration() > parameters.iterations)
+    {
+      std::cerr << checkpointFile << ": the training has done " << trainer.iteration() << " iterations, more than the " << parameters.iterations
+                << " asked for (--iterations " << trainer.iteration() << " or more goes on with it, --fresh starts again)\n";
+      return false;
+    }
+    if(!options.quiet)
+      std::cerr << "resuming " << checkpointFile << " after iteration " << trainer.iteration() << " (" << Figures::count(static_cast<long long>(trainer.dataset().size()), "sample", "samples")
+                << ")\n";
+    return true;
+  }
+
+  /** Resumes the checkpoint or starts from the demonstrations; false (and the message printed) if either is bad. Adds the files written to `written`. */
+  bool begin(MCSDATrainer& trainer, const Options& options, const MCSDAParameters& parameters, const std::set<int>& save, const std::string& checkpointFile,
+    std::vector<std::string>& written)
   {
     if(!options.fresh && File::exists(checkpointFile))
-    {
-      try
-      {
-        trainer.resume(TrainerCheckpointFile::read(checkpointFile));
-      }
-      catch(const DatasetError& error)
-      {
-        std::cerr << error.what() << "\n";
-        return false;
-      }
-      catch(const std::runtime_error& error)
-      {
-        std::cerr << checkpointFile << ": " << error.what() << " (use --fresh to start again)\n";
-        return false;
-      }
-      if(!options.quiet)
-        std::cerr << "resuming " << checkpointFile << " after iteration " << trainer.iteration() << " (" << Figures::count(static_cast<long long>(trainer.dataset().size()), "sample", "samples")
-                  << ")\n";
-      return true;
-    }
+      return resume(trainer, options, parameters, checkpointFile);
     const std::vector<DefenderSample> samples = DefenderDataset::read(options.demonstrations);
     if(samples.empty())
     {
@@ -114,12 +140,16 @@ namespace
     trainer.start(samples);
     // The policy before the checkpoint: a checkpointed iteration's policy is always saved.
     if(save.count(trainer.iteration()))
-      PolicyFile::write(options.policies + "/" + policyName(trainer.iteration()), trainer.policy());
+    {
+      written.push_back(options.policies + "/" + policyName(trainer.iteration()));
+      PolicyFile::write(written.back(), trainer.policy());
+    }
     TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
     return true;
   }
 
-  void report(const Options& options, const MCSDATrainer& trainer, const std::set<int>& save, int first, int logged, double seconds)
+  /** @param written The files this run wrote, in that order. */
+  void report(const Options& options, const MCSDATrainer& trainer, const std::vector<std::string>& written, int first, int logged, double seconds)
   {
     Results out(options.json);
     out.print("%s (%d this run) in %s; %s; policy: %s\n", Figures::count(trainer.iteration(), "iteration", "iterations").c_str(), trainer.iteration() - first,
@@ -127,10 +157,6 @@ namespace
     const MCSDATrainer::Timings& timings = trainer.timings();
     out.print("time of this run's iterations: roll-in %s, rollouts %s, retraining %s\n", Figures::seconds(timings.rollIn).c_str(), Figures::seconds(timings.rollouts).c_str(),
       Figures::seconds(timings.retraining).c_str());
-    std::vector<std::string> written = {options.work + "/policy.cfg", options.work + "/dataset.dat"};
-    for(const int iteration : save)
-      if(iteration <= trainer.iteration())
-        written.push_back(options.policies + "/" + policyName(iteration));
     std::string list;
     for(const std::string& file : written)
       list += (list.empty() ? "" : ", ") + file;
@@ -156,8 +182,9 @@ namespace
     return true;
   }
 
-  /** One iteration, its roll-in logged if due, its policy saved if asked for, then the checkpoint; whether it was logged. */
-  bool iterate(MCSDATrainer& trainer, const Options& options, const std::set<int>& save, const std::string& checkpointFile, const std::string& sceneFile)
+  /** One iteration, its roll-in logged if due, its policy saved if asked for (added to `written`), then the checkpoint; whether it was logged. */
+  bool iterate(MCSDATrainer& trainer, const Options& options, const std::set<int>& save, const std::string& checkpointFile, const std::string& sceneFile,
+    std::vector<std::string>& written)
   {
     const int next = trainer.iteration() + 1;
     const bool logged = !options.logs.empty() && (next - 1) % options.logEvery == 0;
@@ -170,7 +197,10 @@ namespace
     else
       trainer.iterate();
     if(save.count(trainer.iteration()))
-      PolicyFile::write(options.policies + "/" + policyName(trainer.iteration()), trainer.policy());
+    {
+      written.push_back(options.policies + "/" + policyName(trainer.iteration()));
+      PolicyFile::write(written.back(), trainer.policy());
+    }
     TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
     return logged;
   }
@@ -204,7 +234,8 @@ namespace
     MCSDATrainer& trainer = *created;
     const std::set<int> save(options.save.begin(), options.save.end());
     const std::string checkpointFile = options.work + "/checkpoint.dat";
-    if(!begin(trainer, options, save, checkpointFile))
+    std::vector<std::string> written;
+    if(!begin(trainer, options, parameters, save, checkpointFile, written))
       return CommandLine::badInput;
 
     const Interruption interruption;
@@ -214,7 +245,7 @@ namespace
     int logged = 0;
     while(trainer.iteration() < parameters.iterations && !interruption.requested())
     {
-      logged += iterate(trainer, options, save, checkpointFile, sceneFile) ? 1 : 0;
+      logged += iterate(trainer, options, save, checkpointFile, sceneFile, written) ? 1 : 0;
       if(!progress.shown())
         continue;
       const int done = trainer.iteration() - first, left = parameters.iterations - trainer.iteration();
@@ -228,9 +259,10 @@ namespace
       std::cerr << "mcsda train: interrupted after iteration " << trainer.iteration() << "; " << checkpointFile << " holds it, run the same command again to resume\n";
       return CommandLine::interrupted;
     }
-    DefenderDataset::write(options.work + "/dataset.dat", trainer.dataset());
-    PolicyFile::write(options.work + "/policy.cfg", trainer.policy());
-    report(options, trainer, save, first, logged, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    written.insert(written.begin(), {options.work + "/policy.cfg", options.work + "/dataset.dat"});
+    DefenderDataset::write(written[1], trainer.dataset());
+    PolicyFile::write(written[0], trainer.policy());
+    report(options, trainer, written, first, logged, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return CommandLine::done;
   }
 
@@ -240,7 +272,7 @@ namespace
     if(options.parameters.empty())
       options.parameters = configDirectory + "/Learning/mcsda.cfg";
     if(options.policies.empty())
-      options.policies = configDirectory + "/Policies";
+      options.policies = options.work;
     return CommandLine::runLoading("mcsda train", [&] { return train(options); });
   }
 
@@ -253,10 +285,10 @@ namespace
       ->capture_default_str()
       ->type_name("DIR");
     app.add_flag("--fresh", options->fresh, "start again even if DIR has a checkpoint (it is replaced)");
-    app.add_option("--policies", options->policies, "where the policies of the --save iterations go (default CONFIG/Policies): mcsdaImitation.cfg (iteration 0) and mcsdaIteration<i>.cfg")
+    app.add_option("--policies", options->policies, "where the policies of the --save iterations go (default the --work DIR; the committed ones are reproduced with --policies Config/Policies): mcsdaImitation.cfg (iteration 0) and mcsdaIteration<i>.cfg")
       ->type_name("DIR");
     app.add_option("--save", options->save, "iterations to save, comma-separated")->delimiter(',')->check(CommonOptions::range(0))->capture_default_str()->type_name("LIST");
-    app.add_option("--iterations", options->iterations, "N, the MCSDA iterations (default mcsda.cfg's)")->check(CommonOptions::range(0, 1000000))->type_name("N");
+    app.add_option("--iterations", options->iterations, "N, the MCSDA iterations (default mcsda.cfg's); more than a finished training in DIR has done goes on with it")->check(CommonOptions::range(0, TrainerCheckpointFile::maxIterations))->type_name("N");
     app.add_option("--simulations", options->simulations, "K, rollouts per action (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("K");
     app.add_option("--horizon", options->horizon, "H, decision steps per rollout (default mcsda.cfg's)")->check(CommonOptions::range(1, 10000))->type_name("H");
     app.add_option("--steps", options->steps, "T, decision steps per roll-in (default mcsda.cfg's)")->check(CommonOptions::range(1, 100000))->type_name("T");

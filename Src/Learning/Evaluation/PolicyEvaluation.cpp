@@ -7,6 +7,7 @@
 #include "Learning/Training/LearnerPolicy.h"
 #include "Simulation/Match/MatchSeries.h"
 #include "Learning/SearchLog/SearchSummary.h"
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -75,15 +76,15 @@ double PolicyEvaluation::studentT975(int degreesOfFreedom)
   return z + (z * z * z + z) / (4.0 * n) + (5.0 * std::pow(z, 5) + 16.0 * z * z * z + 3.0 * z) / (96.0 * n * n);
 }
 
-MeanInterval PolicyEvaluation::interval(const std::vector<double>& values)
+MeanInterval PolicyEvaluation::interval(const std::vector<double>& values, const QuantityBounds& bounds)
 {
   MeanInterval result;
+  result.count = static_cast<int>(values.size());
   if(values.empty())
     return result;
   for(const double value : values)
     result.mean += value;
   result.mean /= static_cast<double>(values.size());
-  result.low = result.high = result.mean;
   if(values.size() < 2)
     return result;
   double squares = 0.0;
@@ -91,7 +92,9 @@ MeanInterval PolicyEvaluation::interval(const std::vector<double>& values)
     squares += (value - result.mean) * (value - result.mean);
   const double standardError = std::sqrt(squares / static_cast<double>(values.size() - 1) / static_cast<double>(values.size()));
   const double half = studentT975(static_cast<int>(values.size()) - 1) * standardError;
-  result.low = result.mean - half;
-  result.high = result.mean + half;
+  result.hasInterval = true;
+  result.low = std::max(result.mean - half, bounds.lowest);
+  result.high = std::min(result.mean + half, bounds.highest);
+  result.clipped = result.low != result.mean - half || result.high != result.mean + half;
   return result;
 }

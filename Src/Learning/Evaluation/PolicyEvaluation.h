@@ -16,6 +16,7 @@
 #include "Simulation/Match/Match.h"
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 struct PolicyMatchResult
@@ -30,12 +31,25 @@ struct PolicyMatchResult
   int followed = 0; /**< Of them, those in which it chose the search's best action. */
 };
 
-/** A mean with its 95 % confidence interval (Student's t). */
+/**
+ * A mean with its 95 % confidence interval: Student's t with n - 1 degrees of freedom, from 2 or
+ * more values only, and clipped to the bounds of the quantity (Docs/MCSDA.md, "Evaluation").
+ */
 struct MeanInterval
 {
   double mean = 0.0;
-  double low = 0.0;
+  int count = 0; /**< The values. */
+  bool hasInterval = false; /**< Whether there is an interval (2 or more values). */
+  double low = 0.0; /**< Only with hasInterval. */
   double high = 0.0;
+  bool clipped = false; /**< Whether low or high is a bound of the quantity rather than the t-interval's end. */
+};
+
+/** The bounds of a quantity, which its intervals do not pass. */
+struct QuantityBounds
+{
+  double lowest = -std::numeric_limits<double>::infinity();
+  double highest = std::numeric_limits<double>::infinity();
 };
 
 namespace PolicyEvaluation
@@ -47,8 +61,14 @@ namespace PolicyEvaluation
   std::vector<std::vector<PolicyMatchResult>> play(const MatchSetup& setup, const SimModel& model, const std::vector<DefenderPolicy>& policies, const std::vector<std::uint64_t>& seeds,
     int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {}, const MCSDAParameters* search = nullptr);
 
-  /** Mean and 95 % confidence interval of the values (the interval is the mean itself for fewer than 2). */
-  MeanInterval interval(const std::vector<double>& values);
+  /** The defender's average normalised reward (Eq. 2) is within [0, 1]. */
+  constexpr QuantityBounds rewardBounds = {0.0, 1.0};
+
+  /** The paired difference of two such rewards is within [-1, 1]. */
+  constexpr QuantityBounds rewardDifferenceBounds = {-1.0, 1.0};
+
+  /** Mean and 95 % confidence interval of the values (none for fewer than 2), the interval clipped to the bounds. */
+  MeanInterval interval(const std::vector<double>& values, const QuantityBounds& bounds = {});
 
   /** The 0.975 quantile of Student's t distribution with the degrees of freedom. */
   double studentT975(int degreesOfFreedom);

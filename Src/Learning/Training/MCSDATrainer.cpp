@@ -4,11 +4,11 @@
 
 #include "MCSDATrainer.h"
 #include "SearchRecord.h"
+#include "TrainingDescription.h"
 #include "Learning/SearchLog/SearchLog.h"
 #include "Simulation/World/RandomStreams.h"
 #include "Simulation/World/SimRandom.h"
 #include "Tools/Streams/Crc32.h"
-#include "Tools/Streams/OutStreams.h"
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -16,18 +16,13 @@
 MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads) : model(model), parameters(parameters), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
 {
   state.seed = seed;
-  state.fingerprint = fingerprint(parameters, evaluator.backendParameters(), seed);
 }
 
-std::uint64_t MCSDATrainer::fingerprint(const MCSDAParameters& parameters, const std::string& backendParameters, std::uint64_t seed)
+std::string MCSDATrainer::description(const std::vector<DefenderSample>& demonstrations) const
 {
-  // Everything the training depends on: mcsda.cfg's values, the defender's (decision period and
-  // motion, not streamed with the rest) and the back-end's parameter file.
-  OutMapString text, motion;
-  text << parameters;
-  motion << parameters.motion;
-  const std::string bytes = text.text() + motion.text() + std::to_string(parameters.decisionPeriod) + "\n" + backendParameters;
-  return RandomStreams::mix(RandomStreams::mix(seed, Crc32::compute(bytes.data(), bytes.size())), bytes.size());
+  // The CRC-32 that their dataset file ends with (that of the whole file, CRC included, is the same for every file).
+  const std::string bytes = DefenderDataset::encode(demonstrations);
+  return TrainingDescription::describe(parameters, evaluator.backendParameters(), Crc32::compute(bytes.data(), bytes.size() - 4));
 }
 
 PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed)
@@ -67,6 +62,8 @@ void MCSDATrainer::start(const std::vector<DefenderSample>& demonstrations)
 {
   if(demonstrations.empty())
     throw std::invalid_argument("no demonstrations to imitate");
+  state.description = description(demonstrations);
+  state.fingerprint = TrainingDescription::fingerprint(state.description, state.seed);
   state.iteration = 0;
   state.meanValues.clear();
   state.dataset = imitationSet(demonstrations, parameters.demonstrations, state.seed);
@@ -78,10 +75,22 @@ void MCSDATrainer::start(const std::vector<DefenderSample>& demonstrations)
   retrain();
 }
 
-void MCSDATrainer::resume(const TrainerCheckpoint& checkpoint)
+void MCSDATrainer::resume(const TrainerCheckpoint& checkpoint, const std::vector<DefenderSample>& demonstrations, const std::string& demonstrationsName)
 {
-  if(checkpoint.fingerprint != state.fingerprint || checkpoint.seed != state.seed)
-    throw std::runtime_error("the checkpoint was made with other training parameters or another seed");
+  const std::string now = description(demonstrations);
+  std::string differences;
+  const auto add = [&differences](const std::string& what, const std::string& before, const std::string& after) {
+    differences += (differences.empty() ? "" : "; ") + what + " " + before + " in the checkpoint, " + after + " now";
+  };
+  if(checkpoint.seed != state.seed)
+    add("seed", std::to_string(checkpoint.seed), std::to_string(state.seed));
+  for(const std::string& name : TrainingDescription::differing(checkpoint.description, now))
+    add(name == TrainingDescription::demonstrationsChecksum ? "the CRC-32 of the demonstrations (" + demonstrationsName + ")" : name,
+      TrainingDescription::value(checkpoint.description, name), TrainingDescription::value(now, name));
+  if(differences.empty() && checkpoint.fingerprint != TrainingDescription::fingerprint(now, state.seed))
+    differences = "its fingerprint does not match its values";
+  if(!differences.empty())
+    throw std::runtime_error("the checkpoint was made with other training parameters: " + differences);
   state = checkpoint;
 }
 

@@ -29,8 +29,12 @@ public:
   /** Iteration 0: the imitation policy learned from the demonstrations. Throws std::invalid_argument for none. */
   void start(const std::vector<DefenderSample>& demonstrations);
 
-  /** Goes on from a checkpoint. Throws std::runtime_error if it was made with other parameters or seed. */
-  void resume(const TrainerCheckpoint& checkpoint);
+  /**
+   * Goes on from a checkpoint made from these demonstrations (named so in errors). Throws
+   * std::runtime_error naming each value (TrainingDescription) that differs, and the seed. The
+   * iteration count may differ: a finished training goes on to more iterations.
+   */
+  void resume(const TrainerCheckpoint& checkpoint, const std::vector<DefenderSample>& demonstrations, const std::string& demonstrationsName);
 
   /** Where an iteration's roll-in is recorded: a match log with the Monte Carlo search of every labelled state. */
   struct RollInLog
@@ -68,8 +72,8 @@ public:
   /** The imitation set D_e: count of the demonstrations drawn with the seed, in file order (all if count <= 0 or there are not more). */
   static std::vector<DefenderSample> imitationSet(const std::vector<DefenderSample>& demonstrations, int count, std::uint64_t seed);
 
-  /** The fingerprint of parameters and seed that checkpoints carry. */
-  static std::uint64_t fingerprint(const MCSDAParameters& parameters, const std::string& backendParameters, std::uint64_t seed);
+  /** What a training from these demonstrations depends on (TrainingDescription::describe). */
+  std::string description(const std::vector<DefenderSample>& demonstrations) const;
 
   /** The classifier settings of the parameters. Throws std::invalid_argument for a classifier that is not exportable. */
   static PolicyLearnerSettings learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed);

@@ -7,6 +7,7 @@
 #include "Tools/Streams/BinaryRecord.h"
 #include "Tools/Streams/InStreams.h"
 #include "Tools/Streams/OutStreams.h"
+#include <cmath>
 
 namespace
 {
@@ -17,13 +18,22 @@ namespace
   {
     checkpoint.fingerprint = in.reading("the fingerprint").u64();
     checkpoint.seed = in.reading("the seed").u64();
-    checkpoint.iteration = static_cast<int>(in.reading("the iteration").u32());
+    const std::uint32_t iteration = in.reading("the iteration").u32();
+    if(iteration > static_cast<std::uint32_t>(TrainerCheckpointFile::maxIterations))
+      throw DatasetError(name, in.position() - 4, "the iteration count " + std::to_string(iteration) + " must be at most " + std::to_string(TrainerCheckpointFile::maxIterations));
+    checkpoint.iteration = static_cast<int>(iteration);
+    checkpoint.description = in.bytes(in.reading("the description").u32());
     const std::uint32_t values = in.reading("the value count").u32();
-    if(values != static_cast<std::uint32_t>(checkpoint.iteration))
-      throw DatasetError(name, in.position() - 4, std::to_string(values) + " mean values for " + std::to_string(checkpoint.iteration) + " iterations");
+    if(values != iteration)
+      throw DatasetError(name, in.position() - 4, "the count of mean values " + std::to_string(values) + " must be the iteration count, " + std::to_string(iteration));
     in.part = "the mean values";
     for(std::uint32_t i = 0; i < values; ++i)
-      checkpoint.meanValues.push_back(in.f32());
+    {
+      const float value = in.f32();
+      if(!std::isfinite(value))
+        throw DatasetError(name, in.position() - 4, "the mean value of iteration " + std::to_string(i + 1) + " (" + std::to_string(value) + ") must be finite");
+      checkpoint.meanValues.push_back(value);
+    }
     const std::size_t policyAt = in.position();
     const std::string policyText = in.bytes(in.reading("the policy").u32());
     try
@@ -38,9 +48,14 @@ namespace
     const std::string problem = checkpoint.policy.check();
     if(!problem.empty())
       throw DatasetError(name, policyAt, "invalid policy: " + problem);
+    if(checkpoint.policy.iteration != checkpoint.iteration)
+      throw DatasetError(name, policyAt, "the policy's iteration " + std::to_string(checkpoint.policy.iteration) + " must be the checkpoint's, " + std::to_string(iteration));
     const std::size_t datasetAt = in.position();
     const std::uint64_t datasetSize = in.reading("the dataset").u64();
     checkpoint.dataset = DefenderDataset::decode(in.bytes(static_cast<std::size_t>(datasetSize)), name + " (dataset at byte " + std::to_string(datasetAt + 8) + ")");
+    for(std::size_t i = 0; i < checkpoint.dataset.size(); ++i)
+      if(checkpoint.dataset[i].iteration > iteration)
+        throw DatasetError(name, datasetAt + 8, "sample " + std::to_string(i) + "'s iteration " + std::to_string(checkpoint.dataset[i].iteration) + " must be at most the checkpoint's, " + std::to_string(iteration));
     in.finish();
   }
 }
@@ -54,6 +69,8 @@ std::string TrainerCheckpointFile::encode(const TrainerCheckpoint& checkpoint)
   out.u64(checkpoint.fingerprint);
   out.u64(checkpoint.seed);
   out.u32(static_cast<std::uint32_t>(checkpoint.iteration));
+  out.u32(static_cast<std::uint32_t>(checkpoint.description.size()));
+  out.bytes(checkpoint.description);
   out.u32(static_cast<std::uint32_t>(checkpoint.meanValues.size()));
   for(const float value : checkpoint.meanValues)
     out.f32(value);

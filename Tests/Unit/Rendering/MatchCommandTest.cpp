@@ -30,7 +30,9 @@ TEST(MatchCommandTest, UsageErrorsAreOneLineNamingTheOption)
   EXPECT_EQ(runCommand("match", {"--matches", "2", "--log", "x.log"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda match: --log excludes --matches (see mcsda match --help)\n");
   EXPECT_EQ(runCommand("match", {"--size", "10x10"}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda match: --size: 10x10 is not WxH with each side in [16, 8192] (see mcsda match --help)\n");
+  EXPECT_EQ(err, "mcsda match: --size: 10x10 is not WxH with each side even and in [16, 8192] (see mcsda match --help)\n");
+  EXPECT_EQ(runCommand("render", {"x.log", "--size", "321x240", "--png", "6"}, out, err), CommandLine::badInput);
+  EXPECT_EQ(err, "mcsda render: --size: 321x240 is not WxH with each side even and in [16, 8192] (see mcsda render --help)\n") << "one rule for videos and stills";
   EXPECT_EQ(runCommand("match", {"--opponent", "NoSuchStyle", "--config", config}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda match: no scenario 'NoSuchStyle' in " + config + "/Scenarios (there are: Default, DirectAttack, MCSDA, PassingAttack)\n");
 }

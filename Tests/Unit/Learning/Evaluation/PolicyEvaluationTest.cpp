@@ -19,13 +19,38 @@ TEST(PolicyEvaluationTest, ConfidenceIntervalsUseStudentsT)
   EXPECT_DOUBLE_EQ(three.mean, 2.0);
   EXPECT_NEAR(three.high - three.mean, 4.303 * 1.0 / std::sqrt(3.0), 1e-9);
   EXPECT_NEAR(three.mean - three.low, three.high - three.mean, 1e-12);
-  const MeanInterval one = PolicyEvaluation::interval({0.5});
-  EXPECT_EQ(one.low, 0.5);
-  EXPECT_EQ(one.high, 0.5);
+  EXPECT_TRUE(three.hasInterval);
+  EXPECT_FALSE(three.clipped);
   EXPECT_NEAR(PolicyEvaluation::studentT975(19), 2.093, 1e-9);
   EXPECT_NEAR(PolicyEvaluation::studentT975(1000), 1.962, 0.001);
   EXPECT_GT(PolicyEvaluation::studentT975(31), PolicyEvaluation::studentT975(1000));
   EXPECT_LT(PolicyEvaluation::studentT975(31), PolicyEvaluation::studentT975(30));
+}
+
+TEST(PolicyEvaluationTest, NoIntervalFromOneValue)
+{
+  const MeanInterval one = PolicyEvaluation::interval({0.5}, PolicyEvaluation::rewardBounds);
+  EXPECT_EQ(one.mean, 0.5);
+  EXPECT_EQ(one.count, 1);
+  EXPECT_FALSE(one.hasInterval) << "a zero-width interval from one match would claim certainty";
+  EXPECT_FALSE(PolicyEvaluation::interval({}, PolicyEvaluation::rewardBounds).hasInterval);
+}
+
+TEST(PolicyEvaluationTest, IntervalsOfBoundedQuantitiesStayWithinTheirBounds)
+{
+  // Two rewards near 1: the t-interval (12.706 standard errors wide on each side) passes 1.
+  const MeanInterval reward = PolicyEvaluation::interval({0.9, 0.99}, PolicyEvaluation::rewardBounds);
+  ASSERT_TRUE(reward.hasInterval);
+  EXPECT_EQ(reward.high, PolicyEvaluation::rewardBounds.highest);
+  EXPECT_NEAR(reward.low, 0.945 - 12.706 * 0.045, 1e-9) << "the t-interval's end where it is within the bounds";
+  EXPECT_TRUE(reward.clipped);
+  const MeanInterval difference = PolicyEvaluation::interval({-0.9, -0.8}, PolicyEvaluation::rewardDifferenceBounds);
+  EXPECT_EQ(difference.low, PolicyEvaluation::rewardDifferenceBounds.lowest);
+  EXPECT_NEAR(difference.high, -0.85 + 12.706 * 0.05, 1e-9);
+  EXPECT_TRUE(difference.clipped);
+  const MeanInterval inside = PolicyEvaluation::interval({0.4, 0.5, 0.6}, PolicyEvaluation::rewardBounds);
+  EXPECT_FALSE(inside.clipped);
+  EXPECT_NEAR(inside.high - inside.mean, 4.303 * 0.1 / std::sqrt(3.0), 1e-9) << "the t-interval itself where it stays inside";
 }
 
 TEST(PolicyEvaluationTest, MatchesAreDeterministicAndPlayedWithThePolicy)

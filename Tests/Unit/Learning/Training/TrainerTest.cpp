@@ -161,7 +161,7 @@ TEST(MCSDATrainerTest, AResumedTrainingEndsAsAnUninterruptedOne)
     killed.iterate(); // lost: the process dies before the next checkpoint
   }
   MCSDATrainer resumed(model(), configDirectory(), parameters, 2, 2);
-  resumed.resume(TrainerCheckpointFile::read(file));
+  resumed.resume(TrainerCheckpointFile::read(file), demonstrations(), "demos.dat");
   EXPECT_EQ(resumed.iteration(), 2);
   resumed.iterate();
   resumed.iterate();
@@ -177,9 +177,72 @@ TEST(MCSDATrainerTest, ACheckpointOfOtherParametersOrSeedIsRefused)
   MCSDAParameters changed = parameters;
   changed.horizon = 4;
   MCSDATrainer otherParameters(model(), configDirectory(), changed, 2, 1), otherSeed(model(), configDirectory(), parameters, 3, 1);
-  EXPECT_THROW(otherParameters.resume(trainer.checkpoint()), std::runtime_error);
-  EXPECT_THROW(otherSeed.resume(trainer.checkpoint()), std::runtime_error);
+  EXPECT_THROW(otherParameters.resume(trainer.checkpoint(), demonstrations(), "demos.dat"), std::runtime_error);
+  EXPECT_THROW(otherSeed.resume(trainer.checkpoint(), demonstrations(), "demos.dat"), std::runtime_error);
   EXPECT_THROW(trainer.start({}), std::invalid_argument);
+}
+
+namespace
+{
+  /** What resume throws ("resumed" if it does not). */
+  std::string resumeError(MCSDATrainer& trainer, const TrainerCheckpoint& checkpoint, const std::vector<DefenderSample>& samples)
+  {
+    try
+    {
+      trainer.resume(checkpoint, samples, "demos.dat");
+    }
+    catch(const std::runtime_error& error)
+    {
+      return error.what();
+    }
+    return "resumed";
+  }
+}
+
+TEST(MCSDATrainerTest, ARefusedResumeNamesEachDifferingValueWithBoth)
+{
+  const MCSDAParameters parameters = small();
+  MCSDATrainer trainer(model(), configDirectory(), parameters, 2, 1);
+  trainer.start(demonstrations());
+  MCSDAParameters changed = parameters;
+  changed.simulations = 5;
+  changed.motion.walkSpeed = 0.25f;
+  MCSDATrainer otherParameters(model(), configDirectory(), changed, 3, 1);
+  const std::string error = resumeError(otherParameters, trainer.checkpoint(), demonstrations());
+  EXPECT_NE(error.find("seed 2 in the checkpoint, 3 now"), std::string::npos) << error;
+  EXPECT_NE(error.find("simulations 2 in the checkpoint, 5 now"), std::string::npos) << error;
+  EXPECT_NE(error.find("motion.walkSpeed "), std::string::npos) << error;
+  EXPECT_EQ(error.find("horizon"), std::string::npos) << "only what differs: " << error;
+}
+
+TEST(MCSDATrainerTest, OtherDemonstrationsAreRefusedByName)
+{
+  const MCSDAParameters parameters = small();
+  MCSDATrainer trainer(model(), configDirectory(), parameters, 2, 1), again(model(), configDirectory(), parameters, 2, 1);
+  trainer.start(demonstrations());
+  std::vector<DefenderSample> other = demonstrations();
+  other[7].action = other[7].action == DefenderAction::stand ? DefenderAction::moveUp : DefenderAction::stand;
+  const std::string error = resumeError(again, trainer.checkpoint(), other);
+  EXPECT_NE(error.find("the CRC-32 of the demonstrations (demos.dat)"), std::string::npos) << error;
+  EXPECT_EQ(resumeError(again, trainer.checkpoint(), demonstrations()), "resumed");
+}
+
+TEST(MCSDATrainerTest, AFinishedTrainingGoesOnToMoreIterations)
+{
+  MCSDAParameters two = small(), three = small();
+  two.iterations = 2;
+  three.iterations = 3;
+  MCSDATrainer uninterrupted(model(), configDirectory(), three, 2, 1), finished(model(), configDirectory(), two, 2, 1);
+  uninterrupted.start(demonstrations());
+  finished.start(demonstrations());
+  for(int i = 0; i < 3; ++i)
+    uninterrupted.iterate();
+  finished.iterate();
+  finished.iterate();
+  MCSDATrainer extended(model(), configDirectory(), three, 2, 1);
+  EXPECT_EQ(resumeError(extended, finished.checkpoint(), demonstrations()), "resumed") << "the iteration count is not part of the fingerprint";
+  extended.iterate();
+  EXPECT_EQ(TrainerCheckpointFile::encode(extended.checkpoint()), TrainerCheckpointFile::encode(uninterrupted.checkpoint()));
 }
 
 TEST(TrainerCheckpointTest, RoundTripAndByteOffsetErrors)
@@ -188,15 +251,18 @@ TEST(TrainerCheckpointTest, RoundTripAndByteOffsetErrors)
   checkpoint.fingerprint = 0x1234567890abcdefull;
   checkpoint.seed = 9;
   checkpoint.iteration = 2;
+  checkpoint.description = "horizon = 3\n";
   checkpoint.meanValues = {1.5f, 2.25f};
   checkpoint.policy = constant(DefenderAction::moveLeft);
   checkpoint.policy.name = "test policy";
+  checkpoint.policy.iteration = 2;
   checkpoint.dataset = demonstrations();
   const std::string bytes = TrainerCheckpointFile::encode(checkpoint);
   const TrainerCheckpoint back = TrainerCheckpointFile::decode(bytes, "x.dat");
   EXPECT_EQ(TrainerCheckpointFile::encode(back), bytes);
   EXPECT_EQ(back.policy.name, "test policy");
   EXPECT_EQ(back.meanValues, checkpoint.meanValues);
+  EXPECT_EQ(back.description, checkpoint.description);
 
   const auto error = [](const std::string& data) {
     try
@@ -215,6 +281,8 @@ TEST(TrainerCheckpointTest, RoundTripAndByteOffsetErrors)
   EXPECT_EQ(error(flipped), "x.dat: byte " + std::to_string(bytes.size() - 4) + ": checksum mismatch (corrupted or truncated)");
   EXPECT_NE(error(bytes.substr(0, bytes.size() - 7)).find("checksum mismatch"), std::string::npos);
   std::string version = bytes;
+  version[8] = 1;
+  EXPECT_NE(error(version).find("byte 8: checkpoint format version 1 is not supported (this is version 2)"), std::string::npos) << "the old format is refused clearly";
   version[8] = 7;
   EXPECT_NE(error(version).find("byte 8: checkpoint format version 7 is not supported"), std::string::npos);
 
@@ -248,4 +316,47 @@ TEST(MCSDATrainerTest, TheImitationSetIsADeterministicDrawInFileOrder)
   EXPECT_FALSE(sameOther) << "another seed draws another set";
   EXPECT_EQ(MCSDATrainer::imitationSet(demonstrations, 0, 7).size(), 50u) << "0: all";
   EXPECT_EQ(MCSDATrainer::imitationSet(demonstrations, 80, 7).size(), 50u) << "not more than there are";
+}
+
+namespace
+{
+  /** A valid checkpoint of `iterations` iterations with these mean values. */
+  TrainerCheckpoint checkpointOf(int iterations, const std::vector<float>& means)
+  {
+    TrainerCheckpoint checkpoint;
+    checkpoint.seed = 1;
+    checkpoint.iteration = iterations;
+    checkpoint.meanValues = means;
+    checkpoint.policy = constant(DefenderAction::stand);
+    checkpoint.policy.iteration = iterations;
+    checkpoint.dataset = demonstrations();
+    return checkpoint;
+  }
+
+  std::string decodeError(const TrainerCheckpoint& checkpoint)
+  {
+    try
+    {
+      TrainerCheckpointFile::decode(TrainerCheckpointFile::encode(checkpoint), "x.dat");
+    }
+    catch(const DatasetError& error)
+    {
+      return error.what();
+    }
+    return "no error";
+  }
+}
+
+TEST(TrainerCheckpointTest, TheIterationCountAndTheMeansAreChecked)
+{
+  EXPECT_EQ(decodeError(checkpointOf(2, {1.f, 2.f})), "no error");
+  EXPECT_EQ(decodeError(checkpointOf(TrainerCheckpointFile::maxIterations + 1, {})), "x.dat: byte 28: the iteration count 1000001 must be at most 1000000");
+  EXPECT_EQ(decodeError(checkpointOf(3, {1.f, 2.f})), "x.dat: byte 36: the count of mean values 2 must be the iteration count, 3");
+  EXPECT_EQ(decodeError(checkpointOf(2, {1.f, std::nanf("")})), "x.dat: byte 44: the mean value of iteration 2 (nan) must be finite");
+  TrainerCheckpoint policyOfAnother = checkpointOf(2, {1.f, 2.f});
+  policyOfAnother.policy.iteration = 500;
+  EXPECT_NE(decodeError(policyOfAnother).find("the policy's iteration 500 must be the checkpoint's, 2"), std::string::npos);
+  TrainerCheckpoint laterSamples = checkpointOf(2, {1.f, 2.f});
+  laterSamples.dataset[5].iteration = 3;
+  EXPECT_NE(decodeError(laterSamples).find("sample 5's iteration 3 must be at most the checkpoint's, 2"), std::string::npos);
 }
