@@ -20,11 +20,11 @@ namespace
 {
   const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
 
-  /** A small training into WORK with the demonstrations FILE (more options appended); its exit code. */
+  /** A small training into WORK (its policies too) with the demonstrations FILE (more options appended); its exit code. */
   int train(const TemporaryFolder& folder, const std::string& demonstrations, int iterations, const std::string& save, std::string& out, std::string& err,
     const std::vector<std::string>& more = {})
   {
-    std::vector<std::string> arguments = {"--demonstrations", demonstrations, "--work", folder.path("work"), "--save", save, "--iterations", std::to_string(iterations),
+    std::vector<std::string> arguments = {"--demonstrations", demonstrations, "--work", folder.path("work"), "--policies", folder.path("work"), "--save", save, "--iterations", std::to_string(iterations),
       "--simulations", "1", "--steps", "2", "--config", config, "--quiet"};
     arguments.insert(arguments.end(), more.begin(), more.end());
     return runCommand("train", arguments, out, err);
