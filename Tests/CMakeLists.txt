@@ -11,7 +11,8 @@ list(REMOVE_ITEM MCSDA_TEST_SOURCES ${MCSDA_RENDERING_TEST_SOURCES})
 add_executable(mcsda_tests ${MCSDA_TEST_SOURCES})
 target_link_libraries(mcsda_tests PRIVATE mcsda_tools mcsda_host mcsda_plugin GTest::gtest GTest::gtest_main)
 target_include_directories(mcsda_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(mcsda_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+target_compile_definitions(mcsda_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"" "MCSDA_PROGRAM=\"$<TARGET_FILE:mcsda>\"")
+add_dependencies(mcsda_tests mcsda) # for the tests that run the program in a process of its own
 gtest_discover_tests(mcsda_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The rendering tests: a binary of their own, since the rendering libraries take 0.4 s to load.
@@ -120,7 +121,7 @@ set_tests_properties(App.PolicyInfoRejectsMalformed PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME App.PolicyInfoRejectsMalformedExitsNonZero COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)
 set_tests_properties(App.PolicyInfoRejectsMalformedExitsNonZero PROPERTIES WILL_FAIL TRUE)
 add_test(NAME App.LearnRejectsMissingDataset COMMAND mcsda learn ${CMAKE_CURRENT_BINARY_DIR}/no-such-dataset.dat)
-set_tests_properties(App.LearnRejectsMissingDataset PROPERTIES PASS_REGULAR_EXPRESSION "no-such-dataset.dat: byte 0: cannot read the file")
+set_tests_properties(App.LearnRejectsMissingDataset PROPERTIES PASS_REGULAR_EXPRESSION "^mcsda learn: .*no-such-dataset.dat: cannot read the file \\(No such file or directory\\)")
 add_test(NAME App.LearnRejectsMissingDatasetExitsNonZero COMMAND mcsda learn ${CMAKE_CURRENT_BINARY_DIR}/no-such-dataset.dat)
 set_tests_properties(App.LearnRejectsMissingDatasetExitsNonZero PROPERTIES WILL_FAIL TRUE)
 add_test(NAME App.LearnRejectsUnknownClassifier COMMAND mcsda learn data.dat --classifier svm)

@@ -5,17 +5,12 @@
  */
 
 #include "File.h"
+#include "OutputFile.h"
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <sys/stat.h>
-#include <unistd.h>
 
 bool File::readText(const std::string& path, std::string& text)
 {
@@ -38,31 +33,9 @@ bool File::exists(const std::string& path)
 
 void File::writeAtomically(const std::string& path, const std::string& content)
 {
-  const std::string temporary = path + ".tmp" + std::to_string(getpid());
-  const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if(fd < 0)
-    throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
-  std::size_t written = 0;
-  while(written < content.size())
-  {
-    const ssize_t n = write(fd, content.data() + written, content.size() - written);
-    if(n < 0)
-    {
-      if(errno == EINTR)
-        continue;
-      const std::string reason = std::strerror(errno);
-      close(fd);
-      unlink(temporary.c_str());
-      throw std::runtime_error(path + ": cannot write (" + reason + ")");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if(fsync(fd) != 0 || close(fd) != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    unlink(temporary.c_str());
-    throw std::runtime_error(path + ": cannot write (" + reason + ")");
-  }
+  OutputFile file(path);
+  file.write(content);
+  file.commit();
 }
 
 std::vector<std::string> File::getConfigSearchPath()

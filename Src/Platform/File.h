@@ -19,8 +19,9 @@ namespace File
   bool exists(const std::string& path);
 
   /**
-   * Writes a file atomically: to a temporary file in the same folder, flushed, then renamed over
-   * the target. Throws std::runtime_error naming the file on failure; the target is then unchanged.
+   * Writes an output as OutputFile.h decides: a file (also the one a link points to) atomically,
+   * through a temporary file in the same folder renamed over it; a device or FIFO directly; a
+   * directory is refused. Throws std::runtime_error naming the file on failure; a file is then unchanged.
    */
   void writeAtomically(const std::string& path, const std::string& content);
 

@@ -28,7 +28,7 @@ ls -a | grep -q partial && fail "a temporary file is left"
 [ "$(ffprobe -v error -show_entries stream=width,height -of csv=p=0 still.png)" = "400,300" ] || fail "still size"
 "$MCSDA" render match.log --png 6 --camera robot2 --size 320x240 --out robot.png > /dev/null || fail "robot camera"
 
-expect 2 "missing.log: byte 0: cannot open" "$MCSDA" render missing.log --out a.mp4
+expect 2 "mcsda render: missing.log: cannot read the file (No such file or directory)" "$MCSDA" render missing.log --out a.mp4
 head -c 2000 match.log > cut.log
 expect 2 "cut.log: byte" "$MCSDA" render cut.log --out a.mp4
 expect 2 "unknown camera 'sky'" "$MCSDA" render match.log --camera sky --out a.mp4

@@ -5,10 +5,13 @@
  */
 
 #include "CommandLine.h"
+#include "ErrorOutput.h"
+#include "Interruption.h"
 #include "Learning/Dataset/DefenderDataset.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Scene/SceneError.h"
 #include "Tools/Module/ModuleManager.h"
+#include "Tools/Messages.h"
 #include "Tools/Streams/SimpleMap.h"
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -18,7 +21,7 @@
 namespace
 {
   const char* const exitCodes = "Exit codes: 0 done, 1 failed, 2 bad usage or bad input (with file:line or byte-offset messages),\n"
-                                "130 interrupted (Ctrl-C).\n";
+                                "130 interrupted (Ctrl-C, SIGINT), 143 terminated (SIGTERM); either leaves no partial file.\n";
 
   /** The commands parsed so far, outermost first: mcsda, log, info. */
   std::vector<const CLI::App*> parsedCommands(const CLI::App& app)
@@ -115,7 +118,7 @@ int CommandLine::execute(const std::vector<std::string>& arguments)
   }
   if(arguments.front().rfind("-", 0) != 0 && !find(arguments.front()))
   {
-    std::cerr << "mcsda: unknown command '" << arguments.front() << "' (mcsda --help lists the commands)\n";
+    std::cerr << "mcsda: unknown command '" << Messages::cut(arguments.front()) << "' (mcsda --help lists the commands)\n";
     return badInput;
   }
   std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
@@ -136,20 +139,27 @@ int CommandLine::execute(const std::vector<std::string>& arguments)
   catch(const CLI::ParseError& error)
   {
     const std::string path = commandPath(app);
-    std::cerr << path << ": " << usageMessage(app, error) << " (see " << path << " --help)\n";
+    std::cerr << path << ": " << Messages::cutWords(usageMessage(app, error)) << " (see " << path << " --help)\n";
     return badInput;
   }
   const std::string path = commandPath(app);
   const std::string extra = unexpected(app);
   if(!extra.empty())
   {
-    std::cerr << path << ": " << extra << " (see " << path << " --help)\n";
+    std::cerr << path << ": " << Messages::cutWords(extra) << " (see " << path << " --help)\n";
     return badInput;
   }
   const CLI::App* selected = app.get_subcommands().front();
+  Interruption::catchSignals(path.c_str());
+  const ErrorOutput errors(path);
   try
   {
     return runs.at(selected)(std::vector<std::string>(arguments.begin() + 1, arguments.end()));
+  }
+  catch(const UnreadableFileError& error)
+  {
+    std::cerr << error.what() << "\n";
+    return badInput;
   }
   catch(const std::exception& e)
   {
@@ -181,6 +191,10 @@ int CommandLine::runLoading(const std::string& command, const std::function<int(
     std::cerr << error.what() << "\n";
   }
   catch(const MatchLogError& error)
+  {
+    std::cerr << error.what() << "\n";
+  }
+  catch(const UnreadableFileError& error)
   {
     std::cerr << error.what() << "\n";
   }

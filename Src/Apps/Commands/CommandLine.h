@@ -23,7 +23,8 @@ namespace CommandLine
   constexpr int done = 0;
   constexpr int failed = 1; /**< Running failed (a file could not be written, ...). */
   constexpr int badInput = 2; /**< Bad usage (an unknown option, a value out of range) or bad input files. */
-  constexpr int interrupted = 130; /**< Ctrl-C. */
+  constexpr int interrupted = 130; /**< Ctrl-C (SIGINT): 128 + 2. */
+  constexpr int terminated = 143; /**< SIGTERM: 128 + 15. */
 
   /** Runs the command after its options were parsed, given its arguments as typed (to record them); returns the exit code. */
   using Run = std::function<int(const std::vector<std::string>& arguments)>;
@@ -47,9 +48,10 @@ namespace CommandLine
   };
 
   /**
-   * Parses the arguments (after "mcsda": the command's name first) and runs the command. --help
-   * and --version print and give 0, a usage error is one line on stderr naming the option and
-   * gives badInput.
+   * Parses the arguments (after "mcsda": the command's name first) and runs the command, with
+   * SIGINT and SIGTERM caught (Interruption.h) and every error line prefixed "mcsda COMMAND: "
+   * (ErrorOutput.h). --help and --version print and give 0, a usage error is one line on stderr
+   * naming the option (its value cut to a readable length) and gives badInput.
    */
   int execute(const std::vector<std::string>& arguments);
 
@@ -61,8 +63,8 @@ namespace CommandLine
 
   /**
    * Runs a job that loads scenes and configurations: a SceneError, ConfigError, ModuleGraphError,
-   * DatasetError or MatchLogError is printed as it is and gives badInput, another
-   * std::runtime_error is printed after "mcsda COMMAND: " and gives failed.
+   * DatasetError, MatchLogError or UnreadableFileError is printed (after "mcsda COMMAND: ", as every error line) and
+   * gives badInput, another std::runtime_error gives failed.
    */
   int runLoading(const std::string& command, const std::function<int()>& job);
 }

@@ -6,6 +6,7 @@
  */
 
 #include "CommandLine.h"
+#include "Tools/Messages.h"
 #include "CommonOptions.h"
 #include "Progress.h"
 #include "Results.h"
@@ -97,7 +98,7 @@ namespace
     const std::string parametersFile = options.setup.configDirectory + "/Learning/mcsda.cfg";
     if(options.search && !readMCSDAParameters(options.setup.configDirectory, parametersFile, searchParameters))
     {
-      std::cerr << parametersFile << ": cannot read the search parameters\n";
+      std::cerr << Messages::unreadable(parametersFile) << "\n";
       return CommandLine::badInput;
     }
     std::vector<std::uint64_t> seeds;

@@ -5,6 +5,7 @@
  */
 
 #include "CommandLine.h"
+#include "Tools/Messages.h"
 #include "CommonOptions.h"
 #include "Interruption.h"
 #include "Progress.h"
@@ -34,7 +35,7 @@ namespace
     "per player, and each defender's average reward. The same seed gives the same match. Team 1 is\n"
     "the learner's (--learner), team 2 the opponent's (--opponent), as in collect, evaluate and train.\n"
     "With --matches N, plays N matches and prints one line per match and the totals (no --log, --video\n"
-    "or --search then). Ctrl-C stops the match and writes nothing (exit code 130).\n";
+    "or --search then). Ctrl-C or SIGTERM stops the match and writes nothing (exit code 130 or 143).\n";
 
   struct Options
   {
@@ -135,7 +136,7 @@ namespace
         const std::string file = options.setup.configDirectory + "/Learning/mcsda.cfg";
         MCSDAParameters parameters;
         if(!readMCSDAParameters(options.setup.configDirectory, file, parameters))
-          throw std::invalid_argument(file + ": cannot read the search parameters");
+          throw std::invalid_argument(Messages::unreadable(file));
         searcher = std::make_unique<DecisionSearch>(match, parameters);
       }
     }
@@ -209,6 +210,7 @@ namespace
     std::string commandLine = "mcsda match";
     for(const std::string& argument : arguments)
       commandLine += " " + argument;
+    const Interruption interruption;
     std::unique_ptr<Outputs> outputs;
     try
     {
@@ -219,7 +221,6 @@ namespace
       std::cerr << "mcsda match: " << error.what() << "\n";
       return CommandLine::badInput;
     }
-    const Interruption interruption;
     Progress progress(options.quiet);
     unsigned nextProgress = 0;
     for(bool goesOn = true; goesOn && !interruption.requested();)
@@ -238,8 +239,8 @@ namespace
     if(interruption.requested())
     {
       outputs->abandon();
-      std::cerr << "mcsda match: interrupted at " << Figures::seconds(match.state().time / 1000.0) << " of match time; nothing written\n";
-      return CommandLine::interrupted;
+      std::cerr << "mcsda match: interrupted at " << Figures::seconds(match.state().time / 1000.0) << " of match time; nothing written (" << interruption.signalName() << ")\n";
+      return interruption.exitCode();
     }
     outputs->finish(match);
     report(options, match, *outputs, seconds);
@@ -270,7 +271,7 @@ namespace
     CommonOptions::addScene(app, options->setup.scene);
     CommonOptions::addSeed(app, options->setup.seed);
     CommonOptions::addMatchSetup(app, options->setup);
-    CLI::Option* log = app.add_option("--log", options->log, "write the match log (as FILE.part, renamed when complete; Docs/MatchLog.md)")->type_name("FILE");
+    CLI::Option* log = app.add_option("--log", options->log, "write the match log (a file as FILE.part, renamed when complete; a device or FIFO directly; Docs/MatchLog.md)")->type_name("FILE");
     CommonOptions::addJson(app, options->json);
     CLI::Option* video = app.add_option("--video", options->video, "render the match while it is played into an H.264 MP4 replay (as mcsda render does, one video frame per behaviour frame)")
                            ->type_name("FILE");

@@ -11,6 +11,7 @@
 #include "Progress.h"
 #include "Results.h"
 #include "Learning/SearchLog/SearchLog.h"
+#include "Platform/File.h"
 #include "Rendering/ReplayRenderer.h"
 #include "Rendering/SearchOverlay.h"
 #include "Rendering/VideoEncoder.h"
@@ -35,7 +36,7 @@ namespace
     "of MCSDA decisions (roll-ins recorded by mcsda train --log, matches by mcsda match --search), each\n"
     "is shown for 2 s as in the paper's Fig. 2: every rollout's path per action, the ball at its end,\n"
     "and a panel of V(s,a) marking the best action and the policy's. Rendering and encoding run at the\n"
-    "same time. Ctrl-C stops and leaves no video behind (exit code 130).\n";
+    "same time. Ctrl-C or SIGTERM stops and leaves no video behind (exit code 130 or 143).\n";
 
   struct Options
   {
@@ -72,10 +73,10 @@ namespace
   {
     const double time = std::clamp(options.png * 1000.0, static_cast<double>(log.frames.front().time), static_cast<double>(log.frames.back().time));
     const cv::Mat& image = renderer.render(frameAt(log.frames, time), 0.f, SearchOverlay::at(searches, time));
-    const std::string temporary = options.out + ".part.png";
-    if(!cv::imwrite(temporary, image))
-      throw std::runtime_error(options.out + ": cannot write the image there");
-    std::filesystem::rename(temporary, options.out);
+    std::vector<unsigned char> png;
+    if(!cv::imencode(".png", image, png))
+      throw std::runtime_error(options.out + ": cannot encode the image as PNG");
+    File::writeAtomically(options.out, std::string(png.begin(), png.end()));
     std::cout << "wrote " << options.out << " (" << options.picture.width << "x" << options.picture.height << ", " << options.picture.camera << " camera, t = " << Figures::seconds(options.png)
               << ")\n";
     return CommandLine::done;
@@ -108,8 +109,8 @@ namespace
       {
         encoder.abandon();
         progress.finish();
-        std::cerr << "mcsda render: interrupted; no video written\n";
-        return CommandLine::interrupted;
+        std::cerr << "mcsda render: interrupted (" << interruption.signalName() << "); no video written\n";
+        return interruption.exitCode();
       }
       const double time = start + f * step;
       encoder.push(renderer.render(frameAt(log.frames, time), f ? static_cast<float>(step / 1000.0) : 0.f, SearchOverlay::at(searches, time)));
@@ -176,7 +177,7 @@ namespace
     auto options = std::make_shared<Options>();
     CommandLine::describe(app, description);
     app.add_option("LOG", options->log, "the match log")->required();
-    app.add_option("--out", options->out, "the video (default replay.mp4, or replay.png with --png; written under a temporary name in the same folder and renamed when complete)")
+    app.add_option("--out", options->out, "the video (default replay.mp4, or replay.png with --png; a file is written under a temporary name in the same folder and renamed when complete, a device or FIFO directly; Docs/CommandLine.md)")
       ->type_name("FILE");
     CommonOptions::addPicture(app, options->picture.camera, options->picture.width, options->picture.height);
     app.add_option("--fps", options->fps, "video frames per second")->check(CommonOptions::range(1, 240))->capture_default_str()->type_name("F");

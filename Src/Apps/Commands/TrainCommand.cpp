@@ -6,6 +6,7 @@
  */
 
 #include "CommandLine.h"
+#include "Tools/Messages.h"
 #include "CommonOptions.h"
 #include "Interruption.h"
 #include "Progress.h"
@@ -33,7 +34,7 @@ namespace
     "action in each step by K rollouts of H steps, labels the step with the best action, aggregates and\n"
     "retrains. Parameters come from CONFIG/Learning/mcsda.cfg (or --parameters); the options override\n"
     "them. The imitation set is 'demonstrations' of the demonstrations (mcsda.cfg), drawn with the seed.\n"
-    "Ctrl-C stops after the current iteration's checkpoint (exit code 130); run the same command again\n"
+    "Ctrl-C or SIGTERM stops after the current iteration's checkpoint (exit code 130 or 143); run the same command again\n"
     "to resume.\n";
 
   struct Options
@@ -55,7 +56,7 @@ namespace
   {
     if(!readMCSDAParameters(CommonOptions::configDirectory(options.config), options.parameters, parameters))
     {
-      std::cerr << options.parameters << ": cannot read the training parameters\n";
+      std::cerr << Messages::unreadable(options.parameters) << "\n";
       return false;
     }
     if(options.iterations >= 0)
@@ -225,8 +226,8 @@ namespace
     progress.finish();
     if(interruption.requested())
     {
-      std::cerr << "mcsda train: interrupted after iteration " << trainer.iteration() << "; " << checkpointFile << " holds it, run the same command again to resume\n";
-      return CommandLine::interrupted;
+      std::cerr << "mcsda train: interrupted (" << interruption.signalName() << ") after iteration " << trainer.iteration() << "; " << checkpointFile << " holds it, run the same command again to resume\n";
+      return interruption.exitCode();
     }
     DefenderDataset::write(options.work + "/dataset.dat", trainer.dataset());
     PolicyFile::write(options.work + "/policy.cfg", trainer.policy());

@@ -3,6 +3,7 @@
  */
 
 #include "DefenderDataset.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Streams/BinaryRecord.h"
 #include <cmath>
@@ -86,6 +87,6 @@ std::vector<DefenderSample> DefenderDataset::read(const std::string& path)
 {
   std::string bytes;
   if(!File::readText(path, bytes))
-    throw DatasetError(path, 0, "cannot read the file");
+    throw UnreadableFileError(path);
   return decode(bytes, path);
 }

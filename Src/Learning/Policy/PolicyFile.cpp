@@ -5,6 +5,7 @@
  */
 
 #include "PolicyFile.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Streams/InStreams.h"
 #include "Tools/Streams/OutStreams.h"
@@ -36,7 +37,7 @@ DefenderPolicy PolicyFile::read(const std::string& path)
 {
   std::string text;
   if(!File::readText(path, text))
-    throw ConfigError(path + ": cannot open");
+    throw UnreadableFileError(path);
   InMapString stream(text, path);
   DefenderPolicy policy;
   stream >> policy;

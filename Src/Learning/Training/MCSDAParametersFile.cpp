@@ -3,6 +3,7 @@
  */
 
 #include "MCSDAParametersFile.h"
+#include "Tools/Messages.h"
 #include "Modules/BehaviorControl/DefenderActionProvider/DefenderActionProvider.h"
 #include "Platform/File.h"
 #include "Tools/Global.h"
@@ -31,7 +32,7 @@ void readDefenderParameters(const std::string& configDirectory, MCSDAParameters&
   const std::string cardFile = "BehaviorControl/mcsdaDefenderCard.cfg";
   const std::string path = File::findConfigFile(cardFile);
   if(path.empty())
-    throw ConfigError(cardFile + ": not found on the configuration search path of scenario '" + settings.scenario + "'");
+    throw ConfigError(Messages::notOnSearchPath(cardFile) + " of scenario '" + settings.scenario + "'");
   InMapFile stream(path);
   if(!stream.select("motion"))
     throw ConfigError(path + ": has no attribute 'motion'");

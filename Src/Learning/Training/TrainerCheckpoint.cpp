@@ -3,6 +3,7 @@
  */
 
 #include "TrainerCheckpoint.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Streams/BinaryRecord.h"
 #include "Tools/Streams/InStreams.h"
@@ -101,6 +102,6 @@ TrainerCheckpoint TrainerCheckpointFile::read(const std::string& path)
 {
   std::string bytes;
   if(!File::readText(path, bytes))
-    throw DatasetError(path, 0, "cannot read the file");
+    throw UnreadableFileError(path);
   return decode(bytes, path);
 }

@@ -5,6 +5,7 @@
  */
 
 #include "FieldDimensions.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Math/Constants.h"
 #include "Tools/Streams/InStreams.h"
@@ -44,7 +45,7 @@ void FieldDimensions::load()
 {
   const std::string path = File::findConfigFile("fieldDimensions.cfg");
   if(path.empty())
-    throw ConfigError("fieldDimensions.cfg: not found on the configuration search path");
+    throw ConfigError(Messages::notOnSearchPath("fieldDimensions.cfg"));
   InSymbolicMapFile stream(path);
   if(!stream.exists())
     throw ConfigError(path + ": cannot be opened");

@@ -3,6 +3,7 @@
  */
 
 #include "MatchLogReader.h"
+#include "Tools/Messages.h"
 #include "MatchLogPayload.h"
 #include <algorithm>
 #include <cerrno>
@@ -34,7 +35,7 @@ MatchLogReader::MatchLogReader(const std::string& path, const std::vector<std::u
 {
   file.reset(std::fopen(path.c_str(), "rb"));
   if(!file)
-    fail(0, std::string("cannot open (") + std::strerror(errno) + ")");
+    throw UnreadableFileError(path);
   struct stat info;
   if(fstat(fileno(file.get()), &info) != 0 || !S_ISREG(info.st_mode))
     fail(0, "not a regular file");

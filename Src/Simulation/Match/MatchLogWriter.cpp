@@ -5,16 +5,10 @@
 #include "MatchLogWriter.h"
 #include "MatchLogPayload.h"
 #include "Tools/Streams/BinaryRecord.h"
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
 #include <limits>
 #include <stdexcept>
-#include <unistd.h>
 
-MatchLogWriter::MatchLogWriter(const std::string& path, const MatchLogHeader& header) : finalPath(path), temporaryPath(path + ".part"), robotCount(header.robots.size())
+MatchLogWriter::MatchLogWriter(const std::string& path, const MatchLogHeader& header) : finalPath(path), robotCount(header.robots.size())
 {
   buffer.reserve(MatchLogFormat::flushSize * 2);
   BinaryWriter out(buffer);
@@ -22,28 +16,11 @@ MatchLogWriter::MatchLogWriter(const std::string& path, const MatchLogHeader& he
   out.u32(MatchLogFormat::version);
   append(MatchLogFormat::headerRecord, [&](std::string& payload) { MatchLogPayload::append(payload, header); });
 
-  fd = ::open(temporaryPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if(fd < 0)
-    throw std::runtime_error(temporaryPath + ": cannot create (" + std::strerror(errno) + ")");
-  try
-  {
-    flush(); // So that a file that cannot be written fails now rather than later.
-  }
-  catch(...)
-  {
-    ::close(fd);
-    ::unlink(temporaryPath.c_str());
-    throw;
-  }
+  file = std::make_unique<OutputFile>(path, ".part");
+  flush(); // So that a file that cannot be written fails now rather than later (the destructor of file removes it).
 }
 
-MatchLogWriter::~MatchLogWriter()
-{
-  if(fd >= 0)
-    ::close(fd);
-  if(!isClosed)
-    ::unlink(temporaryPath.c_str());
-}
+MatchLogWriter::~MatchLogWriter() = default;
 
 void MatchLogWriter::write(const MatchLogFrame& frame)
 {
@@ -88,24 +65,16 @@ void MatchLogWriter::close(std::uint32_t time, const std::uint8_t score[2])
   end.score[1] = score[1];
   append(MatchLogFormat::endRecord, [&](std::string& payload) { MatchLogPayload::append(payload, end); });
   flush();
-  if(::fsync(fd) != 0)
-    fail(temporaryPath, "cannot sync");
-  const int closing = fd;
-  fd = -1;
-  if(::close(closing) != 0)
-    fail(temporaryPath, "cannot close");
-  if(std::rename(temporaryPath.c_str(), finalPath.c_str()) != 0)
-    fail(finalPath, "cannot rename " + temporaryPath + " to it");
-  isClosed = true;
-
-  // Make the rename itself durable; some file systems cannot sync a folder, which is no error.
-  const std::filesystem::path folder = std::filesystem::path(finalPath).parent_path();
-  const int folderFd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if(folderFd >= 0)
+  try
   {
-    ::fsync(folderFd);
-    ::close(folderFd);
+    file->commit();
   }
+  catch(...)
+  {
+    failed = true;
+    throw;
+  }
+  isClosed = true;
 }
 
 void MatchLogWriter::append(std::uint8_t type, const Encode& encode)
@@ -140,31 +109,19 @@ void MatchLogWriter::checkWritable() const
   if(isClosed)
     throw std::logic_error(finalPath + ": the match log is closed");
   if(failed)
-    throw std::runtime_error(temporaryPath + ": an earlier write failed");
+    throw std::runtime_error(finalPath + ": an earlier write failed");
 }
 
 void MatchLogWriter::flush()
 {
-  std::size_t written = 0;
-  while(written < buffer.size())
+  try
   {
-    const ssize_t n = ::write(fd, buffer.data() + written, buffer.size() - written);
-    if(n <= 0)
-    {
-      if(n < 0 && errno == EINTR)
-        continue;
-      if(n == 0)
-        errno = EIO;
-      fail(temporaryPath, "cannot write");
-    }
-    written += static_cast<std::size_t>(n);
+    file->write(buffer);
+  }
+  catch(...)
+  {
+    failed = true;
+    throw;
   }
   buffer.clear();
-}
-
-void MatchLogWriter::fail(const std::string& file, const std::string& what)
-{
-  const std::string reason = std::strerror(errno);
-  failed = true;
-  throw std::runtime_error(file + ": " + what + " (" + reason + ")");
 }

@@ -1,24 +1,27 @@
 /**
  * @file Simulation/Match/MatchLogWriter.h
  *
- * Writes a match log (Docs/MatchLog.md) as the match goes: to "path.part" while it is being
- * written, renamed to path by close(). A log under its final name is therefore always complete;
- * a writer destroyed without close() (an interrupted match) removes its .part file.
+ * Writes a match log (Docs/MatchLog.md) as the match goes, through an OutputFile: a file (or the
+ * file a link points to) as "FILE.part" while it is being written, renamed to FILE by close(), so
+ * that a log under its final name is always complete; a device or a FIFO directly. A writer
+ * destroyed without close() (an interrupted match) removes its .part file.
  */
 
 #pragma once
 
 #include "MatchLogData.h"
 #include "MatchLogFormat.h"
+#include "Platform/OutputFile.h"
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 class MatchLogWriter
 {
 public:
   /**
-   * Creates path + ".part" and writes the file header and the header record.
+   * Creates path + ".part" (or opens the device) and writes the file header and the header record.
    * Throws std::runtime_error (naming the file and the reason) if that fails, and
    * std::invalid_argument if the header is more than the format can hold (nothing is created then).
    */
@@ -51,12 +54,12 @@ public:
 
   /**
    * Writes the end record (the counts of frames and events, the final time and score), flushes,
-   * fsyncs and renames the .part file to the final name. Throws std::runtime_error on failure.
+   * fsyncs and renames the .part file to the final name (OutputFile::commit). Throws std::runtime_error on failure.
    */
   void close(std::uint32_t time, const std::uint8_t score[2]);
 
   const std::string& path() const { return finalPath; }
-  const std::string& partPath() const { return temporaryPath; }
+  const std::string& partPath() const { return file->writtenPath(); } /**< FILE.part, or the device written directly */
   std::uint32_t frames() const { return frameCount; }
   std::uint32_t events() const { return eventCount; }
   std::uint32_t additions() const { return additionCount; }
@@ -76,12 +79,8 @@ private:
   /** Hands the buffer to the system. */
   void flush();
 
-  /** Marks the writer failed and throws "file: what (strerror(errno))". */
-  [[noreturn]] void fail(const std::string& file, const std::string& what);
-
   std::string finalPath;
-  std::string temporaryPath;
-  int fd = -1;
+  std::unique_ptr<OutputFile> file;
   std::size_t robotCount; /**< The number of robots every frame has */
   std::string buffer;
   std::string payload; /**< Of the record being appended */

@@ -3,6 +3,7 @@
  */
 
 #include "SceneSource.h"
+#include "Tools/Messages.h"
 #include "SceneError.h"
 #include <tinyxml2.h>
 #include <algorithm>
@@ -114,7 +115,7 @@ void SceneSource::readFile(const std::string& path, int includerFile, int includ
   if(!content)
   {
     if(includerFile < 0)
-      throw SceneError(path, 0, "cannot read the file");
+      throw UnreadableFileError(path);
     fail(includerFile, includeLine, "cannot read the included file '" + path + "'");
   }
   const int file = static_cast<int>(fileNames.size());

@@ -3,6 +3,7 @@
  */
 
 #include "SimModel.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Simulation/Scene/SceneModel.h"
 #include "Tools/Global.h"
@@ -16,7 +17,7 @@ void loadSimParameters(Streamable& parameters, const std::string& configDirector
 {
   const std::string path = configDirectory + "/Simulation/" + fileName;
   if(!File::exists(path))
-    throw ConfigError(path + ": cannot read the simulation parameters");
+    throw UnreadableFileError(path);
   InMapFile stream(path);
   stream >> parameters;
 }
@@ -48,7 +49,7 @@ SimModel SimModel::build(const SceneModel& scene, const std::string& configDirec
     model.field.load();
     const std::string ballPath = File::findConfigFile("ballSpecification.cfg");
     if(ballPath.empty())
-      throw ConfigError(configDirectory + ": ballSpecification.cfg not found on the search path");
+      throw ConfigError(Messages::notOnSearchPath("ballSpecification.cfg"));
     InMapFile stream(ballPath);
     stream >> model.ballSpecification;
   }

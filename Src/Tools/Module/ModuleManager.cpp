@@ -5,6 +5,7 @@
  */
 
 #include "ModuleManager.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Streams/InStreams.h"
 #include <algorithm>
@@ -15,7 +16,7 @@ ThreadsConfiguration ModuleManager::loadConfiguration(std::string& path)
 {
   path = File::findConfigFile("threads.cfg");
   if(path.empty())
-    throw ConfigError("threads.cfg: not found on the configuration search path");
+    throw ConfigError(Messages::notOnSearchPath("threads.cfg"));
   ThreadsConfiguration configuration;
   InMapFile stream(path);
   stream >> configuration;

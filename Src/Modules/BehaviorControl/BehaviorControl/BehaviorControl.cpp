@@ -5,6 +5,7 @@
  */
 
 #include "BehaviorControl.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Streams/InStreams.h"
@@ -17,7 +18,7 @@ namespace
   {
     path = File::findConfigFile("BehaviorControl/skills.cfg");
     if(path.empty())
-      throw ConfigError("BehaviorControl/skills.cfg: not found on the configuration search path");
+      throw ConfigError(Messages::notOnSearchPath("BehaviorControl/skills.cfg"));
     SkillsConfiguration configuration;
     InMapFile stream(path);
     stream >> configuration;
@@ -81,7 +82,6 @@ void BehaviorControl::beforeUpdates()
   theMotionRequest.ballTimeWhenLastSeen = theBallModel.timeWhenLastSeen;
   cardRegistry->postProcess();
   skillRegistry->postProcess();
-
 }
 
 void BehaviorControl::update(ActivationGraph& graph)

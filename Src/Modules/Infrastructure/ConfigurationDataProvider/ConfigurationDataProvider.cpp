@@ -5,6 +5,7 @@
  */
 
 #include "ConfigurationDataProvider.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Streams/InStreams.h"
 
@@ -15,7 +16,7 @@ ConfigurationDataProvider::ConfigurationDataProvider()
   fieldDimensions.load();
   const std::string path = File::findConfigFile("ballSpecification.cfg");
   if(path.empty())
-    throw ConfigError("ballSpecification.cfg: not found on the configuration search path");
+    throw ConfigError(Messages::notOnSearchPath("ballSpecification.cfg"));
   InMapFile stream(path);
   stream >> ballSpecification;
 }

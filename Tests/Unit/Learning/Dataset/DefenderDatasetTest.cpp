@@ -6,6 +6,7 @@
  */
 
 #include "Learning/Dataset/DefenderDataset.h"
+#include "Tools/Messages.h"
 #include "Tools/Streams/Crc32.h"
 #include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
@@ -84,9 +85,9 @@ TEST(DefenderDatasetTest, WrittenAtomicallyAndReadBack)
     DefenderDataset::read(path);
     FAIL();
   }
-  catch(const DatasetError& error)
+  catch(const UnreadableFileError& error)
   {
-    EXPECT_EQ(std::string(error.what()), path + ": byte 0: cannot read the file");
+    EXPECT_EQ(std::string(error.what()), path + ": cannot read the file (No such file or directory)");
   }
 }
 

@@ -110,8 +110,7 @@ TEST(PolicyFileTest, MalformedOrInvalidFilesGiveFileAndLine)
   message = errorOf(invalid);
   EXPECT_NE(message.find(invalid + ": invalid policy: tree 0 node 0: child"), std::string::npos) << message;
 
-  message = errorOf(folder.path("missing.cfg"));
-  EXPECT_NE(message.find("missing.cfg: cannot open"), std::string::npos) << message;
+  EXPECT_THROW(PolicyFile::read(folder.path("missing.cfg")), UnreadableFileError);
 
   // The malformed policy of the command line test.
   message = errorOf(std::string(MCSDA_SOURCE_DIR) + "/Tests/Data/Policies/malformed.cfg");

@@ -4,6 +4,7 @@
  * Tests of the match log file (Docs/MatchLog.md): writer, reader and mcsda log info.
  */
 
+#include "Unit/Platform/FifoReader.h"
 #include "Unit/Simulation/Match/MatchLogTestSupport.h"
 #include "Simulation/Match/MatchLogError.h"
 #include "Simulation/Match/MatchLogFormat.h"
@@ -11,6 +12,7 @@
 #include "Simulation/Match/MatchLogReader.h"
 #include "Simulation/Match/MatchLogWriter.h"
 #include "Simulation/World/SimEvent.h"
+#include "Tools/Messages.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstring>
@@ -19,6 +21,8 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 using namespace MatchLogTestSupport;
@@ -434,7 +438,7 @@ TEST(MatchLogWriterTest, CannotCreateNamesThePathAndTheReason)
   }
   catch(const std::runtime_error& error)
   {
-    EXPECT_EQ(std::string(error.what()), path + ".part: cannot create (No such file or directory)");
+    EXPECT_EQ(std::string(error.what()), path + ": cannot write (No such file or directory)");
   }
 }
 
@@ -452,10 +456,61 @@ TEST(MatchLogWriterTest, DiskFullThrowsAndLeavesNothing)
   }
   catch(const std::runtime_error& error)
   {
-    EXPECT_EQ(std::string(error.what()), path + ".part: cannot write (No space left on device)");
+    EXPECT_EQ(std::string(error.what()), path + ": cannot write (No space left on device)");
   }
   EXPECT_FALSE(fs::exists(path));
   EXPECT_FALSE(fs::is_symlink(path + ".part"));
+}
+
+TEST(MatchLogWriterTest, ALinkIsFollowedAndKept)
+{
+  const TemporaryFolder files;
+  fs::create_directory(files.path("other"));
+  writeMatch(files.path("other/real.log"), makeMatch(2, 3));
+  fs::create_symlink("other/real.log", files.path("match.log"));
+  writeMatch(files.path("match.log"), makeMatch(2, 40));
+  EXPECT_TRUE(fs::is_symlink(files.path("match.log")));
+  EXPECT_EQ(MatchLogReader::read(files.path("other/real.log")).frames.size(), 40u);
+  EXPECT_FALSE(fs::exists(files.path("other/real.log.part")));
+  EXPECT_FALSE(fs::exists(files.path("match.log.part")));
+}
+
+TEST(MatchLogWriterTest, AFifoGetsTheLogAsItIs)
+{
+  const TemporaryFolder files;
+  writeMatch(files.path("file.log"), makeMatch(2, 40));
+  FifoReader reader(files.path("fifo"));
+  writeMatch(files.path("fifo"), makeMatch(2, 40));
+  EXPECT_TRUE(reader.finish() == readBytes(files.path("file.log")));
+  EXPECT_FALSE(fs::exists(files.path("fifo.part")));
+}
+
+TEST(MatchLogWriterTest, AFullDeviceFailsAndStaysADevice)
+{
+  const TemporaryFolder files;
+  const std::string full = files.path("full"); // not /dev/full itself: a writer that replaced it would break the machine
+  if(mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0)
+    GTEST_SKIP() << "mknod needs root";
+  try
+  {
+    MatchLogWriter writer(full, makeHeader(2));
+    ADD_FAILURE() << "no exception";
+  }
+  catch(const std::runtime_error& error)
+  {
+    EXPECT_EQ(std::string(error.what()), full + ": cannot write (No space left on device)");
+  }
+  EXPECT_TRUE(fs::is_character_file(full));
+  EXPECT_FALSE(fs::exists(full + ".part"));
+}
+
+TEST(MatchLogWriterTest, ADirectoryIsRefused)
+{
+  const TemporaryFolder files;
+  fs::create_directory(files.path("folder.log"));
+  EXPECT_THROW(MatchLogWriter(files.path("folder.log"), makeHeader(2)), std::runtime_error);
+  EXPECT_TRUE(fs::is_directory(files.path("folder.log")));
+  EXPECT_FALSE(fs::exists(files.path("folder.log.part")));
 }
 
 TEST(MatchLogWriterTest, FailedRenameThrowsAndLeavesNothing)
@@ -588,7 +643,7 @@ TEST(MatchLogReaderTest, BadMagicIsNotAMatchLog)
   EXPECT_EQ(error.offset(), 0u);
   writeBytes(files.path("text.log"), "hello");
   EXPECT_EQ(readError(files.path("text.log")).message(), "not a match log (the file does not start with \"MCSDALOG\")");
-  EXPECT_EQ(readError(files.path("missing.log")).message(), "cannot open (No such file or directory)");
+  EXPECT_THROW(MatchLogReader::read(files.path("missing.log")), UnreadableFileError); // as every reader says it (Tools/Messages.h)
   EXPECT_EQ(readError(files.root().string()).message(), "not a regular file");
 }
 
@@ -806,10 +861,10 @@ TEST(MatchLogCommandTest, BadLogPrintsTheErrorAndExitsWithTwo)
   std::string out, err;
   EXPECT_EQ(runLog({"info", files.path("cut.log")}, out, err), CommandLine::badInput);
   const std::size_t endAt = recordStarts(log).back();
-  EXPECT_EQ(err, files.path("cut.log") + ": byte " + std::to_string(endAt) + ": truncated: record 7 at byte " + std::to_string(endAt) + " needs 23 bytes, the file ends at " + std::to_string(log.size() - 1) + "\n");
+  EXPECT_EQ(err, "mcsda log info: " + files.path("cut.log") + ": byte " + std::to_string(endAt) + ": truncated: record 7 at byte " + std::to_string(endAt) + " needs 23 bytes, the file ends at " + std::to_string(log.size() - 1) + "\n");
   EXPECT_EQ(out, "");
   EXPECT_EQ(runLog({"info", files.path("none.log")}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, files.path("none.log") + ": byte 0: cannot open (No such file or directory)\n");
+  EXPECT_EQ(err, "mcsda log info: " + files.path("none.log") + ": cannot read the file (No such file or directory)\n");
   EXPECT_EQ(runLog({"show", files.path("match.log")}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda log: needs a command: info (see mcsda log --help)\n");
   EXPECT_EQ(runLog({"info"}, out, err), CommandLine::badInput);

@@ -5,6 +5,7 @@
  */
 
 #include "Unit/Simulation/Scene/SceneTestSupport.h"
+#include "Tools/Messages.h"
 #include <chrono>
 
 using namespace SceneTest;
@@ -131,7 +132,7 @@ TEST(SceneErrorTest, IncludeCyclesAndMissingIncludes)
   EXPECT_EQ(errorOf(Files{{"main.ros2", "<Simulation><Include href=\"main.ros2\"/><Scene/></Simulation>"}}), "main.ros2:1: include cycle: main.ros2 -> main.ros2");
   EXPECT_EQ(errorOf(Files{{"main.ros2", "<Simulation><Include href=\"a.rsi2\"/><Scene/></Simulation>"}, {"a.rsi2", "<Simulation>\n<Body/"}}),
     "a.rsi2:2: malformed XML: bad or unclosed element");
-  EXPECT_EQ(errorOf(Files{}), "main.ros2:0: cannot read the file");
+  EXPECT_THROW(load(Files{}), UnreadableFileError); // as every reader says it (Tools/Messages.h)
 }
 
 TEST(SceneErrorTest, AbsurdNestingDepth)
