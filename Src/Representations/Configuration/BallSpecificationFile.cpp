@@ -4,13 +4,14 @@
 
 #include "BallSpecificationFile.h"
 #include "Platform/File.h"
+#include "Tools/Messages.h"
 #include "Tools/Streams/ParameterRules.h"
 
 void loadBallSpecification(BallSpecification& ballSpecification)
 {
   const std::string path = File::findConfigFile("ballSpecification.cfg");
   if(path.empty())
-    throw ConfigError("ballSpecification.cfg: not found on the configuration search path");
+    throw ConfigError(Messages::notOnSearchPath("ballSpecification.cfg"));
   InMapFile stream(path);
   stream >> ballSpecification;
   ParameterRules rules(stream);

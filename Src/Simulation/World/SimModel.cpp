@@ -3,6 +3,7 @@
  */
 
 #include "SimModel.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Representations/Configuration/BallSpecificationFile.h"
 #include "Simulation/Scene/SceneModel.h"
@@ -18,7 +19,7 @@ void loadSimParameters(Streamable& parameters, const std::string& configDirector
 {
   const std::string path = configDirectory + "/Simulation/" + fileName;
   if(!File::exists(path))
-    throw ConfigError(path + ": cannot read the simulation parameters");
+    throw UnreadableFileError(path);
   InMapFile stream(path);
   stream >> parameters;
   ParameterRules rules(stream);
