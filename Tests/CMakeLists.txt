@@ -32,6 +32,20 @@ target_include_directories(mcsda_compat_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(mcsda_compat_tests PRIVATE "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 gtest_discover_tests(mcsda_compat_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 TEST_PREFIX Compat.)
 
+# The fuzz targets (Tests/Fuzz, run under libFuzzer by Make/fuzz) in the normal build: each with
+# a plain main (ReplayCorpus.cpp) that feeds it every file of its corpus Tests/Fuzz/Corpus/TARGET
+# once, so that every corpus input keeps passing.
+file(GLOB MCSDA_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/*Fuzzer.cpp)
+foreach(source IN LISTS MCSDA_FUZZ_TARGETS)
+  get_filename_component(fuzzer ${source} NAME_WE)
+  string(REGEX REPLACE "Fuzzer$" "" target ${fuzzer})
+  add_executable(mcsda_fuzz_${target} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/ReplayCorpus.cpp)
+  target_link_libraries(mcsda_fuzz_${target} PRIVATE mcsda_tools mcsda_host mcsda_plugin)
+  target_include_directories(mcsda_fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME FuzzCorpus.${target} COMMAND mcsda_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/Corpus/${target})
+  set_tests_properties(FuzzCorpus.${target} PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* inputs replayed")
+endforeach()
+
 # The rings' include rules (Make/checkIncludes.cmake): the source tree passes; a plugin file and
 # files of every other ring with forbidden includes fail, naming file and line.
 set(MCSDA_INCLUDE_CHECK -P ${CMAKE_SOURCE_DIR}/Make/checkIncludes.cmake)
