@@ -36,15 +36,23 @@ gtest_discover_tests(mcsda_compat_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DI
 # a plain main (ReplayCorpus.cpp) that feeds it every file of its corpus Tests/Fuzz/Corpus/TARGET
 # once, so that every corpus input keeps passing.
 file(GLOB MCSDA_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/*Fuzzer.cpp)
+set(MCSDA_FUZZ_LIST "")
 foreach(source IN LISTS MCSDA_FUZZ_TARGETS)
   get_filename_component(fuzzer ${source} NAME_WE)
   string(REGEX REPLACE "Fuzzer$" "" target ${fuzzer})
+  string(APPEND MCSDA_FUZZ_LIST "${target}\n")
   add_executable(mcsda_fuzz_${target} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/ReplayCorpus.cpp)
   target_link_libraries(mcsda_fuzz_${target} PRIVATE mcsda_tools mcsda_host mcsda_plugin)
   target_include_directories(mcsda_fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME FuzzCorpus.${target} COMMAND mcsda_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/Corpus/${target})
   set_tests_properties(FuzzCorpus.${target} PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* inputs replayed")
 endforeach()
+# Make/fuzz lists exactly these targets, and without one it is a usage error (exit 2) naming them
+# (neither needs clang).
+add_test(NAME Fuzz.ListNamesEveryTarget COMMAND ${CMAKE_SOURCE_DIR}/Make/fuzz --list)
+set_tests_properties(Fuzz.ListNamesEveryTarget PROPERTIES PASS_REGULAR_EXPRESSION "^${MCSDA_FUZZ_LIST}$")
+add_test(NAME Fuzz.NoTargetIsAUsageError COMMAND bash -c "\"$0\"; echo \"exit $?\"" ${CMAKE_SOURCE_DIR}/Make/fuzz)
+set_tests_properties(Fuzz.NoTargetIsAUsageError PROPERTIES PASS_REGULAR_EXPRESSION "Make/fuzz: no target given \\(targets: ConfigFile Dataset .*TrainerCheckpoint; see --help\\)\nexit 2\n$")
 
 # The rings' include rules (Make/checkIncludes.cmake): the source tree passes; a plugin file and
 # files of every other ring with forbidden includes fail, naming file and line.
