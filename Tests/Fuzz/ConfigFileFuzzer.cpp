@@ -33,28 +33,27 @@ namespace
     }
   }
 
-  template<typename Parameters> void readSimParameters(const std::string& configDirectory, const std::string& text, const std::string& fileName)
+  template<typename Parameters> void readSimParameters(const std::string& configDirectory, const std::string& name)
   {
-    FuzzInput::file(text, "Simulation/" + fileName);
-    attempt(fileName, [&] {
+    attempt(name, [&] {
       Parameters parameters;
-      loadSimParameters(parameters, configDirectory, fileName);
+      loadSimParameters(parameters, configDirectory, "input.cfg");
     });
   }
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  const std::string text = FuzzInput::text(data, size);
-  const std::string mcsdaFile = FuzzInput::file(text, "Learning/mcsda.cfg");
-  const std::string configDirectory = std::filesystem::path(mcsdaFile).parent_path().parent_path().string();
-  readSimParameters<SimRobotParameters>(configDirectory, text, "robot.cfg");
-  readSimParameters<SimRefereeParameters>(configDirectory, text, "referee.cfg");
-  readSimParameters<SimPerceptionParameters>(configDirectory, text, "perception.cfg");
-  readSimParameters<SimMatchParameters>(configDirectory, text, "match.cfg");
+  // One file, read as each of them (loadSimParameters finds it as CONFIG/Simulation/input.cfg).
+  const std::string file = FuzzInput::file(FuzzInput::text(data, size), "Simulation/input.cfg");
+  const std::string configDirectory = std::filesystem::path(file).parent_path().parent_path().string();
+  readSimParameters<SimRobotParameters>(configDirectory, "robot.cfg");
+  readSimParameters<SimRefereeParameters>(configDirectory, "referee.cfg");
+  readSimParameters<SimPerceptionParameters>(configDirectory, "perception.cfg");
+  readSimParameters<SimMatchParameters>(configDirectory, "match.cfg");
   attempt("mcsda.cfg", [&] {
     MCSDAParameters parameters;
-    readMCSDAParameters(MCSDA_SOURCE_DIR "/Config", mcsdaFile, parameters);
+    readMCSDAParameters(MCSDA_SOURCE_DIR "/Config", file, parameters);
   });
   return 0;
 }

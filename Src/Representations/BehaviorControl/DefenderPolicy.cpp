@@ -24,7 +24,8 @@ DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features) 
         break;
       index = next;
     }
-    if(index < nodes.size() && nodes[index].feature < 0)
+    // A leaf's action is counted only if it is one (an unchecked policy may hold any number up to 255).
+    if(index < nodes.size() && nodes[index].feature < 0 && nodes[index].action < DefenderAction::numOfActions)
       ++votes[nodes[index].action];
   }
   DefenderAction::Action best = DefenderAction::stand;
