@@ -9,6 +9,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+namespace
+{
+  constexpr std::size_t wordLimit = 400; /**< The longest word that cutWords leaves whole */
+}
+
 std::string Messages::unreadable(const std::string& path)
 {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -20,12 +25,12 @@ std::string Messages::unreadable(const std::string& path)
       error = EISDIR;
     ::close(fd);
   }
-  return cut(path) + ": cannot read the file" + (error ? std::string(" (") + std::strerror(error) + ")" : std::string());
+  return path + ": cannot read the file" + (error ? std::string(" (") + std::strerror(error) + ")" : std::string());
 }
 
 std::string Messages::notOnSearchPath(const std::string& name)
 {
-  return cut(name) + ": not found on the configuration search path";
+  return name + ": not found on the configuration search path";
 }
 
 std::string Messages::cut(const std::string& token)
@@ -51,7 +56,7 @@ std::string Messages::cutWords(const std::string& text)
     std::size_t wordEnd = text.find_first_of(separators, wordStart);
     if(wordEnd == std::string::npos)
       wordEnd = text.size();
-    result += cut(text.substr(wordStart, wordEnd - wordStart));
+    result += wordEnd - wordStart > wordLimit ? cut(text.substr(wordStart, wordEnd - wordStart)) : text.substr(wordStart, wordEnd - wordStart);
     start = wordEnd;
   }
   return result;

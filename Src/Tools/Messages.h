@@ -25,7 +25,7 @@ namespace Messages
   /** The token itself if it has at most tokenLimit bytes, else its first ones (whole UTF-8 characters) and "… (N bytes)". */
   std::string cut(const std::string& token);
 
-  /** The text with every word (a run without spaces or quotes) longer than tokenLimit cut. */
+  /** The text with every word (a run without spaces or quotes) longer than 400 bytes (longer than any path) cut as cut() does. */
   std::string cutWords(const std::string& text);
 }
 

@@ -30,6 +30,8 @@ TEST(MessagesTest, EveryLongWordOfALineIsCut)
   EXPECT_EQ(Messages::cutWords("a.cfg:1: unknown attribute '" + key + "' (expected one of x, y)"),
     "a.cfg:1: unknown attribute '" + std::string(80, 'k') + "… (1000000 bytes)' (expected one of x, y)");
   EXPECT_EQ(Messages::cutWords("  two  spaces stay "), "  two  spaces stay ");
+  const std::string path = "/a/long/path/" + std::string(200, 'p') + ".cfg:3:";
+  EXPECT_EQ(Messages::cutWords(path + " bad"), path + " bad"); // up to wordLimit: whole
 }
 
 TEST(MessagesTest, AnUnreadableFileSaysWhy)

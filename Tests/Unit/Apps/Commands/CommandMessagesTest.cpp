@@ -110,7 +110,8 @@ TEST(CommandMessagesTest, AHugeValueGivesAShortLine)
                                     << std::string(10'000'000, 'k') << " = 1;\n";
   const std::string error = errorOf("policy", {"info", folder / "key.cfg"});
   EXPECT_LT(error.size(), 400u) << error.substr(0, 400);
-  EXPECT_EQ(error.rfind("mcsda policy info: " + folder / "key.cfg" + ":2: ", 0), 0u) << error.substr(0, 400);
+  EXPECT_NE(error.find("mcsda policy info: " + folder / "key.cfg" + ":2: unknown attribute 'kkk"), std::string::npos) << error.substr(0, 400);
+  expectPrefixed(error, "mcsda policy info: ");
 }
 
 TEST(CommandMessagesTest, JsonToStandardOutputWritesNoFile)

@@ -7,6 +7,7 @@
 
 #include "Learning/Classifiers/PolicyLearner.h"
 #include "Learning/Policy/PolicyFile.h"
+#include "Tools/Messages.h"
 #include "Tools/Streams/InStreams.h"
 #include "Unit/Learning/SyntheticSamples.h"
 #include "Unit/TemporaryFolder.h"

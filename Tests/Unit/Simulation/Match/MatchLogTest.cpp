@@ -517,9 +517,9 @@ TEST(MatchLogWriterTest, FailedRenameThrowsAndLeavesNothing)
 {
   const TemporaryFolder files;
   const std::string path = files.path("taken");
-  fs::create_directories(path + "/inside"); // A non-empty folder cannot be renamed over.
   {
     MatchLogWriter writer(path, makeHeader(2));
+    fs::create_directories(path + "/inside"); // Made while the log is written (before, it is refused); a non-empty folder cannot be renamed over.
     writer.write(makeFrame(0, 2));
     const std::uint8_t score[2] = {0, 0};
     try
