@@ -43,7 +43,7 @@ TEST(SceneCommandTest, CheckReportsFileAndLineAndExitsWithTwo)
   std::ofstream(file) << "<Simulation>\n<Scene>\n<Compound>\n<Teapot/>\n</Compound>\n</Scene>\n</Simulation>\n";
   std::string out, err;
   EXPECT_EQ(runScene({"check", file.string()}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, file.string() + ":4: unknown element <Teapot>\n");
+  EXPECT_EQ(err, "mcsda scene check: " + file.string() + ":4: unknown element <Teapot>\n");
   std::filesystem::remove(file);
   EXPECT_EQ(runScene({"frobnicate", "x"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda scene: needs a command: check, info or mesh (see mcsda scene --help)\n");
