@@ -143,7 +143,8 @@ TEST(RollInLogTest, HoldsTheSearchOfEveryLabelledStateAndLeavesTheTrainingAsItIs
     logged.iterate(&log);
     plain.iterate();
     const RecordedLog read(log.path);
-    EXPECT_EQ(read.match.header.scene, log.scene);
+    EXPECT_EQ(read.match.header.scene, "Config/Scenes/Game5vs5.ros2") << "relative to the project root";
+    EXPECT_NE(read.match.header.sceneCrc, 0u);
     EXPECT_EQ(read.match.header.created, "test");
     expectLogMatchesTheIteration(read, logged, parameters);
     for(const ActionValues& values : logged.lastValues())

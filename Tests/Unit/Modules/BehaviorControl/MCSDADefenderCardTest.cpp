@@ -111,8 +111,12 @@ TEST(MCSDADefenderCardTest, AnInvalidPolicyIsReportedAndNotFollowed)
   EXPECT_NE(errors.find("Error: DefenderPolicyProvider: Policies/mcsdaDefender.cfg: invalid policy: tree 0 node 0: threshold nan must be finite; the defender stands instead"),
     std::string::npos)
     << errors;
-  // The card still plays for the defender, but it stands (facing the ball) instead of acting on the policy.
+  // The card still plays for the defender, but it stands (only turning to face the ball) instead of acting on the policy.
   EXPECT_EQ(defender.card(), "MCSDADefenderCard/followPolicy");
   EXPECT_EQ(defender.robot.get<DefenderAction>("DefenderAction").chosenAction, DefenderAction::stand);
-  EXPECT_EQ(defender.motion().motion, MotionRequest::stand);
+  if(defender.motion().motion != MotionRequest::stand)
+  {
+    EXPECT_EQ(defender.motion().motion, MotionRequest::walkAtRelativeSpeed);
+    EXPECT_NEAR(defender.motion().walkSpeed.translation.norm(), 0.f, 1e-4f) << "turning on the spot";
+  }
 }

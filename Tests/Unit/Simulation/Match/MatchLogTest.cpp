@@ -601,10 +601,28 @@ TEST(MatchLogReaderTest, FutureVersionIsUnsupported)
   const TemporaryFolder files;
   writeMatch(files.path("good.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("good.log"));
-  writeBytes(files.path("future.log"), fileHeader(2) + log.substr(12));
+  writeBytes(files.path("future.log"), fileHeader(3) + log.substr(12));
   const MatchLogError error = readError(files.path("future.log"));
-  EXPECT_EQ(error.message(), "unsupported format version 2 (this program reads version 1)");
+  EXPECT_EQ(error.message(), "unsupported format version 3 (this program reads versions 1 to 2)");
+  writeBytes(files.path("none.log"), fileHeader(0) + log.substr(12));
+  EXPECT_EQ(readError(files.path("none.log")).message(), "unsupported format version 0 (this program reads versions 1 to 2)");
   EXPECT_EQ(error.offset(), 8u);
+}
+
+TEST(MatchLogReaderTest, Version1LogsWithoutTheScenesChecksumAreRead)
+{
+  const TemporaryFolder files;
+  const MatchLogHeader header = makeHeader(2);
+  Bytes payload = payloadOf(header);
+  payload.erase(8 + 4 + header.scene.size() + 4 + header.configDirectory.size(), 4); // version 1 has no sceneCrc
+  writeBytes(files.path("old.log"), fileHeader(1) + makeRecord(MatchLogFormat::headerRecord, payload) + endRecord(0, 0));
+  const MatchLog log = MatchLogReader::read(files.path("old.log"));
+  EXPECT_EQ(log.header.version, 1u);
+  EXPECT_EQ(log.header.sceneCrc, 0u);
+  EXPECT_EQ(log.header.scene, header.scene);
+  EXPECT_EQ(log.header.configDirectory, header.configDirectory);
+  EXPECT_EQ(log.header.stepDuration, header.stepDuration);
+  EXPECT_EQ(log.header.created, header.created);
 }
 
 TEST(MatchLogReaderTest, UnknownRecordWithAGoodChecksumIsSkipped)
@@ -694,8 +712,8 @@ TEST(MatchLogReaderTest, MalformedPayloadsAreNamed)
     EXPECT_EQ(error.offset(), offset) << message;
   };
 
-  // More robots than 14: the count is the byte after the seed, two strings, three u32, two u16.
-  const std::size_t countAt = 8 + 4 + makeHeader(0).scene.size() + 4 + makeHeader(0).configDirectory.size() + 12 + 4;
+  // More robots than 14: the count is the byte after the seed, two strings, four u32, two u16.
+  const std::size_t countAt = 8 + 4 + makeHeader(0).scene.size() + 4 + makeHeader(0).configDirectory.size() + 16 + 4;
   Bytes tooMany = payloadOf(makeHeader(0));
   tooMany[countAt] = 15;
   check(fileHeader() + makeRecord(MatchLogFormat::headerRecord, tooMany), 12 + 5 + countAt, "record 1 at byte 12: the header has 15 robots, more than 14");
