@@ -54,7 +54,11 @@ namespace
   {
     std::string text;
     for(std::size_t i = 0; i < roots.size(); ++i)
-      text += (i == 0 ? "" : i + 1 == roots.size() ? " or " : ", ") + roots[i];
+    {
+      if(i > 0)
+        text += i + 1 == roots.size() ? " or " : ", ";
+      text += roots[i];
+    }
     return text;
   }
 

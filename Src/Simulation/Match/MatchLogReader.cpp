@@ -52,8 +52,7 @@ MatchLogReader::MatchLogReader(const std::string& path, const std::vector<std::u
     fail(0, "truncated: the file header at byte 0 needs " + std::to_string(sizeof(fileHeader)) + " bytes, the file ends at " + std::to_string(size));
   const std::uint32_t version = BinaryReader(fileHeader + MatchLogFormat::magicSize, 4, "the file header").u32();
   if(version < MatchLogFormat::oldestVersion || version > MatchLogFormat::version)
-    fail(MatchLogFormat::magicSize, "unsupported format version " + std::to_string(version) + " (this program reads versions " + std::to_string(MatchLogFormat::oldestVersion) + " to " +
-      std::to_string(MatchLogFormat::version) + ")");
+    fail(MatchLogFormat::magicSize, "unsupported format version " + std::to_string(version) + " (this program reads versions " + std::to_string(MatchLogFormat::oldestVersion) + " to " + std::to_string(MatchLogFormat::version) + ")");
   offset = sizeof(fileHeader);
 
   if(!readRecord())

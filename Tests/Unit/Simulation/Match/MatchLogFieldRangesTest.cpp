@@ -94,7 +94,8 @@ namespace
     const MatchLogError error = errorOf(files, forged.log());
     EXPECT_EQ(error.offset(), at) << error.what();
     const std::string message = error.message();
-    EXPECT_TRUE(message.size() >= what.size() && message.compare(message.size() - what.size(), what.size(), what) == 0) << message << "\ndoes not end in\n" << what;
+    EXPECT_TRUE(message.size() >= what.size() && message.compare(message.size() - what.size(), what.size(), what) == 0) << message << "\ndoes not end in\n"
+                                                                                                                        << what;
     EXPECT_EQ(std::string(error.what()).rfind(files.path("forged.log") + ": byte " + std::to_string(at) + ": record ", 0), 0u) << error.what();
   }
 }
