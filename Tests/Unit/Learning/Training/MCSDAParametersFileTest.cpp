@@ -3,7 +3,7 @@
  *
  * The trainer's files are range-checked where they are read, with file:line: mcsda.cfg, the
  * defender's decisionPeriod and motion, a rollout back-end's file; `match --search` and `train`
- * reject the same bad mcsda.cfg with the same message.
+ * reject the same bad mcsda.cfg with the same message (train here, match --search by its reader).
  */
 
 #include "Unit/CommandTestSupport.h"
@@ -76,15 +76,17 @@ TEST(MCSDAParametersFileTest, RolloutFileRanges)
   }
 }
 
-TEST(MCSDAParametersFileTest, MatchSearchAndTrainRejectTheSameFile)
+TEST(MCSDAParametersFileTest, TrainRejectsWhatMatchSearchRejects)
 {
+  // match --search (in the rendering commands, not in this binary) reads mcsda.cfg with
+  // readMCSDAParameters too: train must give exactly that function's message.
   ModifiedConfig config;
   const int line = config.set("Learning/mcsda.cfg", "horizon", "0");
   const std::string message = config.file("Learning/mcsda.cfg") + ":" + std::to_string(line) + ": attribute 'horizon': 0 must be >= 1";
+  MCSDAParameters parameters;
+  EXPECT_EQ(errorOf<ConfigError>([&] { readMCSDAParameters(config.directory(), config.file("Learning/mcsda.cfg"), parameters); }), message);
   TemporaryFolder work;
   std::string out, err;
-  EXPECT_EQ(runCommand("match", {"--config", config.directory(), "--duration", "2", "--search", "--log", work / "a.log", "--quiet"}, out, err), 2);
-  EXPECT_TRUE(contains(err, message)) << err;
   EXPECT_EQ(runCommand("train", {"--config", config.directory(), "--work", work / "training", "--policies", work / "policies", "--quiet"}, out, err), 2);
-  EXPECT_TRUE(contains(err, message)) << err;
+  EXPECT_TRUE(contains(err, message + "\n")) << err;
 }

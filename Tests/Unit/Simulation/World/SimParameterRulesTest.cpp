@@ -71,7 +71,9 @@ TEST(SimParameterRulesTest, NanAndInfInEachSimulationFile)
     for(const std::string value : {"nan", "inf", "-inf"})
     {
       int line = 0;
-      const std::string error = buildError(file, attribute, value, &line);
+      std::string error = buildError(file, attribute, value, &line);
+      // fieldDimensions.cfg names the value in later attributes, which then report it again.
+      error = error.substr(0, error.find('\n'));
       const std::string problem = std::string(attribute) == "stepDuration" ? "' is not an integer" : "' is not a finite number";
       EXPECT_EQ(error, std::string(file) + ":" + std::to_string(line) + ": attribute '" + attribute + "': '" + value + problem);
     }

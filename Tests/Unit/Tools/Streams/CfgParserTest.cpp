@@ -513,13 +513,15 @@ TEST(CfgParserTest, NumbersAtTheLimits)
     (double) d,
   });
   Local l;
-  readCfg("i = -2147483648; u = 4294967295; uc = 255; sc = -128; u64 = 18446744073709551615; d = -1.5e300;", l);
+  // Numbers are finite in single precision, doubles too.
+  readCfg("i = -2147483648; u = 4294967295; uc = 255; sc = -128; u64 = 18446744073709551615; d = -1.5e38;", l);
   EXPECT_EQ(l.i, INT_MIN);
   EXPECT_EQ(l.u, UINT_MAX);
   EXPECT_EQ(l.uc, 255);
   EXPECT_EQ(l.sc, -128);
   EXPECT_EQ(l.u64, std::numeric_limits<std::uint64_t>::max());
-  EXPECT_EQ(l.d, -1.5e300);
+  EXPECT_EQ(l.d, -1.5e38);
+  EXPECT_TRUE(contains(errorOf<ConfigError>([&] { readCfg("i = 0; u = 0; uc = 0; sc = 0; u64 = 0; d = -1.5e300;", l); }), "'-1.5e300' is not a finite number"));
   Local r;
   readCfg(writeCfg(l), r);
   EXPECT_EQ(r.u64, l.u64);
