@@ -5,7 +5,7 @@
  */
 
 #include "InStreams.h"
-#include "TokenExcerpt.h"
+#include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Math/Constants.h"
 #include <cctype>
@@ -31,7 +31,7 @@ void InMap::setMap(std::unique_ptr<SimpleMap> newMap)
 
 void InMap::error(int line, const std::string& message)
 {
-  const std::string attribute = tokenExcerpt(path());
+  const std::string attribute = Messages::cut(path());
   errors.push_back(map->fileName() + ":" + std::to_string(line) + ": " + (attribute.empty() ? "" : "attribute '" + attribute + "': ") + message);
 }
 
@@ -81,7 +81,7 @@ void InMap::endRecord()
       if(!frame.used[i])
       {
         values.push_back({nullptr, frame.record->fields[i].first});
-        errors.push_back(map->fileName() + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + tokenExcerpt(path()) + "'");
+        errors.push_back(map->fileName() + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + Messages::cut(path()) + "'");
         values.pop_back();
       }
   records.pop_back();
@@ -110,7 +110,7 @@ bool InMap::beginField(const char* name)
       return true;
     }
   values.push_back({nullptr, name});
-  errors.push_back(map->fileName() + ":" + std::to_string(frame.record->line) + ": missing attribute '" + tokenExcerpt(path()) + "'");
+  errors.push_back(map->fileName() + ":" + std::to_string(frame.record->line) + ": missing attribute '" + Messages::cut(path()) + "'");
   return false;
 }
 
@@ -250,7 +250,7 @@ void InMap::readBool(bool& value)
     else if(v->text == "false" || v->text == "0")
       value = false;
     else
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is not a bool (expected true or false)");
+      error(v->line, "'" + Messages::cut(v->text) + "' is not a bool (expected true or false)");
   }
 }
 
@@ -268,13 +268,13 @@ void InMap::readInteger(long long& value, long long min, long long max)
         value = static_cast<long long>(symbolic);
       else
       {
-        error(v->line, "'" + tokenExcerpt(v->text) + "' is not an integer");
+        error(v->line, "'" + Messages::cut(v->text) + "' is not an integer");
         return;
       }
     }
     else if(errno == ERANGE || result < min || result > max)
     {
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      error(v->line, "'" + Messages::cut(v->text) + "' is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
       return;
     }
     else
@@ -292,9 +292,9 @@ void InMap::readUnsigned(unsigned long long& value, unsigned long long max)
     const bool digits = !v->text.empty() && std::isdigit(static_cast<unsigned char>(v->text[0]));
     const unsigned long long result = std::strtoull(v->text.c_str(), &end, 10);
     if(!digits || end != v->text.c_str() + v->text.size())
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is not an unsigned integer");
+      error(v->line, "'" + Messages::cut(v->text) + "' is not an unsigned integer");
     else if(errno == ERANGE || result > max)
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is out of range [0, " + std::to_string(max) + "]");
+      error(v->line, "'" + Messages::cut(v->text) + "' is out of range [0, " + std::to_string(max) + "]");
     else
     {
       value = result;
@@ -315,7 +315,7 @@ void InMap::readFloat(double& value)
       numberRead(value);
     }
     else
-      error(v->line, "'" + tokenExcerpt(v->text) + (parsed == Number::notFinite ? "' is not a finite number" : "' is not a number"));
+      error(v->line, "'" + Messages::cut(v->text) + (parsed == Number::notFinite ? "' is not a finite number" : "' is not a number"));
   }
 }
 
@@ -355,9 +355,9 @@ void InMap::readAngle(float& value)
       numberRead(value);
     }
     else if(parsed == Number::notFinite)
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is not a finite number");
+      error(v->line, "'" + Messages::cut(v->text) + "' is not a finite number");
     else
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is not an angle (a number with optional suffix deg, rad or pi)");
+      error(v->line, "'" + Messages::cut(v->text) + "' is not an angle (a number with optional suffix deg, rad or pi)");
   }
 }
 
@@ -376,7 +376,7 @@ void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
     if(result < 0 && v->text == std::to_string(descriptor.names.size()))
       result = static_cast<int>(descriptor.names.size());
     if(result < 0)
-      error(v->line, "'" + tokenExcerpt(v->text) + "' is not a value of " + descriptor.typeName + " (expected one of: " + descriptor.listOfNames() + ")");
+      error(v->line, "'" + Messages::cut(v->text) + "' is not a value of " + descriptor.typeName + " (expected one of: " + descriptor.listOfNames() + ")");
     else
       value = result;
   }

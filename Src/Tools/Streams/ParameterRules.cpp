@@ -3,7 +3,7 @@
  */
 
 #include "ParameterRules.h"
-#include "TokenExcerpt.h"
+#include "Tools/Messages.h"
 #include <cmath>
 #include <cstdio>
 
@@ -39,7 +39,7 @@ void ParameterRules::oneOf(const std::string& attribute, const std::string& valu
   std::string list;
   for(const std::string& name : names)
     list += (list.empty() ? "" : ", ") + name;
-  report(attribute, "'" + tokenExcerpt(value) + "'", "one of: " + list);
+  report(attribute, "'" + Messages::cut(value) + "'", "one of: " + list);
 }
 
 void ParameterRules::broken(const std::string& attribute, double value, const std::string& rule)
@@ -76,5 +76,5 @@ void ParameterRules::report(const std::string& attribute, const std::string& val
 std::string ParameterRules::written(const std::string& attribute, double value) const
 {
   const SimpleMap::Value* at = stream.find(attribute);
-  return at && at->kind == SimpleMap::Value::literal ? tokenExcerpt(at->text) : format(value);
+  return at && at->kind == SimpleMap::Value::literal ? Messages::cut(at->text) : format(value);
 }

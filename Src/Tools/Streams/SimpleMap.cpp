@@ -5,7 +5,7 @@
  */
 
 #include "SimpleMap.h"
-#include "TokenExcerpt.h"
+#include "Tools/Messages.h"
 #include <cstring>
 
 namespace
@@ -202,12 +202,12 @@ namespace
           fail("expected an attribute name, found " + describe(peek()));
         skipSpace();
         if(peek() != '=')
-          fail("expected '=' after attribute name '" + tokenExcerpt(key.text) + "', found " + describe(peek()));
+          fail("expected '=' after attribute name '" + Messages::cut(key.text) + "', found " + describe(peek()));
         advance();
         skipSpace();
         for(std::size_t i = 0; i < record.fields.size(); ++i)
           if(record.fields[i].first == key.text)
-            fail("duplicate attribute '" + tokenExcerpt(key.text) + "' (first defined in line " + std::to_string(record.fieldLines[i]) + ")", keyLine);
+            fail("duplicate attribute '" + Messages::cut(key.text) + "' (first defined in line " + std::to_string(record.fieldLines[i]) + ")", keyLine);
         auto value = std::make_unique<SimpleMap::Value>();
         parseValue(*value, depth, false);
         record.fields.emplace_back(key.text, std::move(value));
@@ -215,7 +215,7 @@ namespace
         const int valueEndLine = line; // a missing ';' is reported where the value ends
         skipSpace();
         if(peek() != ';')
-          fail("expected ';' after the value of '" + tokenExcerpt(key.text) + "', found " + describe(peek()), valueEndLine);
+          fail("expected ';' after the value of '" + Messages::cut(key.text) + "', found " + describe(peek()), valueEndLine);
         advance();
       }
     }

@@ -9,7 +9,7 @@
 #include "Tools/Math/Angle.h"
 #include "Tools/Streams/AutoStreamable.h"
 #include "Tools/Streams/ParameterRules.h"
-#include "Tools/Streams/TokenExcerpt.h"
+#include "Tools/Messages.h"
 #include <gtest/gtest.h>
 
 using FrameworkTest::contains;
@@ -73,8 +73,8 @@ TEST(CfgNumberTest, LongTokensAreCut)
   EXPECT_LT(badValue.size(), 200u);
   EXPECT_TRUE(contains(badValue, "(1001 bytes)' is not a number")) << badValue;
   // A UTF-8 character is not split.
-  EXPECT_EQ(tokenExcerpt(std::string(79, 'a') + "\xc3\xa4" + "b"), std::string(79, 'a') + "\xe2\x80\xa6 (82 bytes)");
-  EXPECT_EQ(tokenExcerpt("short"), "short");
+  EXPECT_EQ(Messages::cut(std::string(79, 'a') + "\xc3\xa4" + "b"), std::string(79, 'a') + "\xe2\x80\xa6 (82 bytes)");
+  EXPECT_EQ(Messages::cut("short"), "short");
 }
 
 TEST(CfgNumberTest, ParameterRulesNameTheLineAndTheValueAsWritten)
