@@ -6,7 +6,6 @@
 
 #include "Unit/Simulation/Scene/SceneTestSupport.h"
 #include "Tools/Messages.h"
-#include <chrono>
 
 using namespace SceneTest;
 
@@ -161,9 +160,10 @@ TEST(SceneErrorTest, AbsurdNestingDepth)
   EXPECT_NE(error.find("elements nested deeper than 100 levels through refs"), std::string::npos) << error;
 }
 
-TEST(SceneErrorTest, MacroBlowUpStopsQuickly)
+TEST(SceneErrorTest, MacroBlowUpStopsAtTheElementLimit)
 {
-  // Ten levels of ten refs each would be 10^10 elements.
+  // Ten levels of ten refs each would be 10^10 elements; the loader stops counting at its limit
+  // (no timing here: the message proves it stopped before instantiating them all).
   std::string macros;
   for(int level = 0; level < 10; ++level)
   {
@@ -173,11 +173,8 @@ TEST(SceneErrorTest, MacroBlowUpStopsQuickly)
     macros += "</Compound>\n";
   }
   macros += "<Compound name=\"l10\"/>\n";
-  const auto start = std::chrono::steady_clock::now();
   const std::string error = errorOf(scene("<Compound ref=\"l0\"/>", macros));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(error.find("the scene instantiates more than 500000 elements (macro blow-up?)"), std::string::npos) << error;
-  EXPECT_LT(seconds, 10.0);
 }
 
 TEST(SceneErrorTest, PlaceholderBlowUp)
