@@ -81,8 +81,15 @@ void Interruption::catchSignals(const char* command)
   struct sigaction action = {};
   action.sa_handler = onSignal;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  // A signal ignored when the program started (nohup, a background job) stays ignored, as the
+  // shell's convention asks.
+  for(const int signal : {SIGINT, SIGTERM})
+  {
+    struct sigaction previous = {};
+    if(sigaction(signal, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN)
+      continue;
+    sigaction(signal, &action, nullptr);
+  }
 }
 
 int Interruption::exitCode(int signal)

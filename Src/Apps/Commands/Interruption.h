@@ -6,7 +6,8 @@
  * being written (OutputTemporaries) and ends the process at once with exitCode(signal), so that
  * no partial file is left and the file of that name is untouched. While an Interruption object
  * exists, the first signal only sets a flag that the command's loop polls, so that it can stop
- * cleanly and say so; a second signal ends the process at once as above.
+ * cleanly and say so; a second signal ends the process at once as above. A signal ignored when
+ * the program started (nohup, a background job) stays ignored.
  */
 
 #pragma once

@@ -7,6 +7,7 @@
 
 #pragma once
 
+#include <csignal>
 #include <fcntl.h>
 #include <fstream>
 #include <sstream>
@@ -37,7 +38,10 @@ namespace ProgramSupport
     const pid_t pid = fork();
     if(pid == 0)
     {
-      // Only async-signal-safe calls between fork and exec.
+      // Only async-signal-safe calls between fork and exec. The signals as a terminal gives them
+      // (a test run in the background inherits SIGINT ignored, which the program would keep).
+      signal(SIGINT, SIG_DFL);
+      signal(SIGTERM, SIG_DFL);
       const int errFd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int outFd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(errFd, STDERR_FILENO);
