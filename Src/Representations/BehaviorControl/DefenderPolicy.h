@@ -39,7 +39,8 @@ STREAMABLE(DefenderPolicy,
   DefenderAction::Action decide(const DefenderFeatures& features) const;
 
   /**
-   * Checks the structure (feature indices, child indices, no cycles).
+   * Checks what a valid policy is: a leaf has feature -1 and an action; an inner node a feature
+   * index, a finite threshold and both children after it inside the tree (so no cycles).
    * @return An empty string if the policy is valid, else what is wrong.
    */
   std::string check() const,
