@@ -190,6 +190,17 @@ namespace
     return i == text.size();
   }
 
+  /**
+   * Whether a value is finite in single precision (most values are floats): below the largest
+   * float plus half its ulp (2^103), so that the largest float as written with 9 digits
+   * (3.40282347e+38) still reads. An underflow reads as 0 or a denormal.
+   */
+  bool fitsFloat(double value)
+  {
+    static const double floatLimit = static_cast<double>(std::numeric_limits<float>::max()) + std::ldexp(1., 103);
+    return std::abs(value) < floatLimit;
+  }
+
   /** Whether text is what strtod reads as nan or inf (then it is a number, but not a finite one). */
   bool isNonFinite(const std::string& text)
   {
@@ -205,8 +216,7 @@ InMap::Number InMap::parseNumber(const std::string& text, double& value)
   {
     errno = 0;
     value = std::strtod(text.c_str(), nullptr);
-    // Every value is finite in single precision (most are floats); an underflow reads as 0 or a denormal.
-    return std::isfinite(value) && std::abs(value) <= std::numeric_limits<float>::max() ? Number::valid : Number::notFinite;
+    return std::isfinite(value) ? Number::valid : Number::notFinite;
   }
   if(resolveSymbol(text, value))
     return Number::valid;
@@ -308,7 +318,9 @@ void InMap::readFloat(double& value)
   if(const SimpleMap::Value* v = literal("a number"))
   {
     double number = 0.;
-    const Number parsed = parseNumber(v->text, number);
+    Number parsed = parseNumber(v->text, number);
+    if(parsed == Number::valid && !fitsFloat(number))
+      parsed = Number::notFinite;
     if(parsed == Number::valid)
     {
       value = number;
@@ -348,7 +360,10 @@ void InMap::readAngle(float& value)
     while(!text.empty() && (text.back() == ' ' || text.back() == '\t'))
       text.pop_back();
     double number = 0.;
-    const Number parsed = parseNumber(text, number);
+    Number parsed = parseNumber(text, number);
+    // The limit is the angle's in radians (the empty Rangea is written as +-1.9e40deg).
+    if(parsed == Number::valid && !fitsFloat(number * factor))
+      parsed = Number::notFinite;
     if(parsed == Number::valid)
     {
       value = static_cast<float>(number * factor);
