@@ -100,7 +100,7 @@ namespace
     {
       demonstrations = DefenderDataset::read(options.demonstrations);
     }
-    catch(const DatasetError& error)
+    catch(const std::runtime_error& error) // DatasetError or UnreadableFileError
     {
       std::cerr << "mcsda train: resuming " << checkpointFile << " needs the demonstrations it was made from (--demonstrations): " << error.what() << "\n";
       return false;

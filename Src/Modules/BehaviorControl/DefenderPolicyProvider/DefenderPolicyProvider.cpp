@@ -7,17 +7,25 @@
 #include "DefenderPolicyProvider.h"
 #include "Tools/Debugging/Debugging.h"
 #include "Tools/Streams/InStreams.h"
+#include <exception>
 
 MAKE_MODULE(DefenderPolicyProvider, behaviorControl);
 
 DefenderPolicyProvider::DefenderPolicyProvider()
 {
-  InMapFile stream(policyFile);
   std::string problem = "not found on the configuration search path";
-  if(stream.exists())
+  try
   {
-    stream >> policy;
-    problem = policy.check();
+    InMapFile stream(policyFile);
+    if(stream.exists())
+    {
+      stream >> policy;
+      problem = policy.check();
+    }
+  }
+  catch(const std::exception& error) // a host whose reader refuses malformed files by throwing
+  {
+    problem = error.what();
   }
   if(!problem.empty())
   {

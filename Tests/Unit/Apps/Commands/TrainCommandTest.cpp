@@ -13,6 +13,7 @@
 #include "Learning/Dataset/DefenderDataset.h"
 #include "Learning/Training/TrainerCheckpoint.h"
 #include "Platform/File.h"
+#include "Tools/Messages.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 
@@ -79,7 +80,7 @@ TEST(TrainCommandTest, AResumeWithAMissingOrAnotherDemonstrationsFileIsRefusedBy
   std::string out, err;
   ASSERT_EQ(train(folder, demonstrations, 1, "0", out, err), 0) << err;
   EXPECT_EQ(train(folder, folder.path("missing.dat"), 2, "0", out, err), CommandLine::badInput);
-  EXPECT_NE(err.find("needs the demonstrations it was made from (--demonstrations): " + folder.path("missing.dat") + ": byte 0: cannot read the file"), std::string::npos) << err;
+  EXPECT_NE(err.find("needs the demonstrations it was made from (--demonstrations): " + Messages::unreadable(folder.path("missing.dat"))), std::string::npos) << err;
   EXPECT_EQ(train(folder, other, 2, "0", out, err), CommandLine::badInput);
   EXPECT_NE(err.find("the CRC-32 of the demonstrations (" + other + ")"), std::string::npos) << err;
   EXPECT_NE(err.find("(use --fresh to start again)"), std::string::npos) << err;

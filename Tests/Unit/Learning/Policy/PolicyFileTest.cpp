@@ -131,7 +131,8 @@ TEST(PolicyFileTest, NonFiniteThresholdsAndUnknownActionsAreInvalid)
   {
     const std::string path = policyWith(std::string("threshold") + threshold + ".cfg", threshold, "moveUp");
     const std::string message = errorOf(path);
-    EXPECT_EQ(message, path + ": invalid policy: tree 0 node 0: threshold " + threshold + " must be finite");
+    // The reader refuses the number itself (a policy made in memory meets DefenderPolicy::check()'s rule).
+    EXPECT_EQ(message, path + ":3: attribute 'trees[0].nodes[0].threshold': '" + threshold + "' is not a finite number");
   }
   const std::string action = policyWith("action.cfg", "0", "5");
   const std::string message = errorOf(action);

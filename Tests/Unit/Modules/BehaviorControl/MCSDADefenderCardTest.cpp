@@ -96,27 +96,38 @@ TEST(MCSDADefenderCardTest, TheScenarioIsTheDefaultDeckWithTheDefenderCardReplac
 
 TEST(MCSDADefenderCardTest, AnInvalidPolicyIsReportedAndNotFollowed)
 {
-  // The shipped configuration with a policy that would move left everywhere, but for its NaN threshold.
-  const TemporaryFolder folder;
-  std::filesystem::copy(std::string(MCSDA_SOURCE_DIR) + "/Config", folder.path("Config"), std::filesystem::copy_options::recursive);
-  std::ofstream(folder.path("Config/Policies/mcsdaDefender.cfg"), std::ios::trunc)
-    << "name = \"bad\";\niteration = 0;\ntrees = [{nodes = [{feature = 3; threshold = nan; below = 1; above = 2; action = stand;},"
-       "{feature = -1; threshold = 0; below = 0; above = 0; action = moveLeft;}, {feature = -1; threshold = 0; below = 0; above = 0; action = moveLeft;}];}];\n";
-  testing::internal::CaptureStderr();
-  BaselineRobot defender(2, "MCSDA", folder.path("Config"));
-  defender.setPose(Pose2f(0.f, -2000.f, 0.f));
-  defender.seeBall(Vector2f(0.f, 2000.f));
-  defender.play();
-  const std::string errors = testing::internal::GetCapturedStderr();
-  EXPECT_NE(errors.find("Error: DefenderPolicyProvider: Policies/mcsdaDefender.cfg: invalid policy: tree 0 node 0: threshold nan must be finite; the defender stands instead"),
-    std::string::npos)
-    << errors;
-  // The card still plays for the defender, but it stands (only turning to face the ball) instead of acting on the policy.
-  EXPECT_EQ(defender.card(), "MCSDADefenderCard/followPolicy");
-  EXPECT_EQ(defender.robot.get<DefenderAction>("DefenderAction").chosenAction, DefenderAction::stand);
-  if(defender.motion().motion != MotionRequest::stand)
+  // Policies that would move left everywhere, but for a NaN threshold (which the reader refuses)
+  // or a leaf whose action is none (which DefenderPolicy::check() refuses).
+  struct BadPolicy
   {
-    EXPECT_EQ(defender.motion().motion, MotionRequest::walkAtRelativeSpeed);
-    EXPECT_NEAR(defender.motion().walkSpeed.translation.norm(), 0.f, 1e-4f) << "turning on the spot";
+    const char* threshold;
+    const char* secondLeafAction;
+    const char* problem;
+  };
+  for(const BadPolicy& bad : {BadPolicy{"nan", "moveLeft", "'nan' is not a finite number"}, BadPolicy{"0", "5", "invalid policy: tree 0 node 2"}})
+  {
+    const TemporaryFolder folder;
+    std::filesystem::copy(std::string(MCSDA_SOURCE_DIR) + "/Config", folder.path("Config"), std::filesystem::copy_options::recursive);
+    std::ofstream(folder.path("Config/Policies/mcsdaDefender.cfg"), std::ios::trunc)
+      << "name = \"bad\";\niteration = 0;\ntrees = [{nodes = [{feature = 3; threshold = " << bad.threshold << "; below = 1; above = 2; action = stand;},"
+      << "{feature = -1; threshold = 0; below = 0; above = 0; action = moveLeft;}, {feature = -1; threshold = 0; below = 0; above = 0; action = "
+      << bad.secondLeafAction << ";}];}];\n";
+    testing::internal::CaptureStderr();
+    BaselineRobot defender(2, "MCSDA", folder.path("Config"));
+    defender.setPose(Pose2f(0.f, -2000.f, 0.f));
+    defender.seeBall(Vector2f(0.f, 2000.f));
+    defender.play();
+    const std::string errors = testing::internal::GetCapturedStderr();
+    EXPECT_NE(errors.find("Error: DefenderPolicyProvider: Policies/mcsdaDefender.cfg: "), std::string::npos) << errors;
+    EXPECT_NE(errors.find(bad.problem), std::string::npos) << errors;
+    EXPECT_NE(errors.find("; the defender stands instead"), std::string::npos) << errors;
+    // The card still plays for the defender, but it stands (only turning to face the ball) instead of acting on the policy.
+    EXPECT_EQ(defender.card(), "MCSDADefenderCard/followPolicy");
+    EXPECT_EQ(defender.robot.get<DefenderAction>("DefenderAction").chosenAction, DefenderAction::stand);
+    if(defender.motion().motion != MotionRequest::stand)
+    {
+      EXPECT_EQ(defender.motion().motion, MotionRequest::walkAtRelativeSpeed);
+      EXPECT_NEAR(defender.motion().walkSpeed.translation.norm(), 0.f, 1e-4f) << "turning on the spot";
+    }
   }
 }
