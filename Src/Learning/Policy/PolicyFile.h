@@ -21,7 +21,7 @@ namespace PolicyFile
   /**
    * Reads a policy file (the name as given, not searched on the configuration path). Throws
    * ConfigError: "FILE:LINE: message" lines for malformed text, "FILE: invalid policy: ..." for a
-   * policy that DefenderPolicy::check() rejects, "FILE: cannot open" for a missing file.
+   * policy that DefenderPolicy::check() rejects; UnreadableFileError for a missing file.
    */
   DefenderPolicy read(const std::string& path);
 }

@@ -4,6 +4,7 @@
 
 #include "RolloutBackend.h"
 #include "Platform/File.h"
+#include "Tools/Messages.h"
 #include <map>
 #include <stdexcept>
 
@@ -67,7 +68,7 @@ std::unique_ptr<RolloutBackend> RolloutBackends::create(const std::string& name,
   const std::string file = parametersFile(rolloutsDirectory, name);
   std::string text;
   if(!File::readText(file, text))
-    throw ConfigError(file + ": cannot be read (the parameters of the rollout back-end '" + name + "')");
+    throw UnreadableFileError(file);
   if(parametersText)
     *parametersText = text;
   return entry->second.factory(settings, text, file);
