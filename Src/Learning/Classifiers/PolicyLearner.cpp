@@ -1,36 +1,13 @@
 /**
  * @file Learning/Classifiers/PolicyLearner.cpp
  *
- * Classifier names and the trainer's entry point.
+ * The trainer's entry point.
  */
 
 #include "PolicyLearner.h"
 #include "Learning/Classifiers/Classifier.h"
 #include <algorithm>
 #include <stdexcept>
-
-namespace
-{
-  const char* const names[] = {"tree", "forest", "knn", "mlp"};
-}
-
-std::string classifierName(ClassifierKind kind)
-{
-  return names[static_cast<int>(kind)];
-}
-
-ClassifierKind classifierKind(const std::string& name)
-{
-  for(int i = 0; i < 4; ++i)
-    if(name == names[i])
-      return static_cast<ClassifierKind>(i);
-  throw std::invalid_argument("unknown classifier '" + name + "' (tree, forest, knn or mlp)");
-}
-
-bool isExportable(ClassifierKind kind)
-{
-  return kind == ClassifierKind::decisionTree || kind == ClassifierKind::randomForest;
-}
 
 DefenderPolicy learnDefenderPolicy(const std::vector<DefenderSample>& samples, const PolicyLearnerSettings& settings)
 {

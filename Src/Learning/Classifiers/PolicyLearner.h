@@ -7,28 +7,12 @@
 
 #pragma once
 
+#include "Learning/Classifiers/ClassifierKind.h"
 #include "Learning/Dataset/DefenderDataset.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include <cstdint>
 #include <string>
 #include <vector>
-
-enum class ClassifierKind
-{
-  decisionTree,
-  randomForest,
-  kNearest,
-  mlp,
-};
-
-/** The command line name of a kind: tree, forest, knn, mlp. */
-std::string classifierName(ClassifierKind kind);
-
-/** The kind of a command line name. Throws std::invalid_argument for an unknown name. */
-ClassifierKind classifierKind(const std::string& name);
-
-/** Whether a kind can be exported to a DefenderPolicy (trees and forests). */
-bool isExportable(ClassifierKind kind);
 
 struct PolicyLearnerSettings
 {

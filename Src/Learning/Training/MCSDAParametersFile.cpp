@@ -8,7 +8,7 @@
 #include "Platform/File.h"
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
-#include "Learning/Classifiers/PolicyLearner.h"
+#include "Learning/Classifiers/ClassifierKind.h"
 #include "Learning/Training/Rollouts/RolloutBackend.h"
 #include "Simulation/World/SimParameters.h"
 #include "Tools/Streams/ParameterRules.h"

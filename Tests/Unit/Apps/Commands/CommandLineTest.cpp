@@ -37,6 +37,17 @@ TEST(CommandLineTest, AValueOutOfRangeIsOneLineNamingTheOptionAndItsRange)
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
+TEST(CommandLineTest, ADurationBeyondADayIsRefusedNotCastAway)
+{
+  // 4294968 s would be 20 minutes after a cast of its milliseconds to 32 bits.
+  std::string out, err;
+  for(const char* command : {"collect", "evaluate"})
+  {
+    EXPECT_EQ(runCommand(command, {"--duration", "4294968"}, out, err), CommandLine::badInput) << command;
+    EXPECT_EQ(err, std::string("mcsda ") + command + ": --duration: 4294968 is not in [1, 86400] (see mcsda " + command + " --help)\n");
+  }
+}
+
 TEST(CommandLineTest, OptionEqualsValueIsAccepted)
 {
   std::string out, err;
