@@ -5,6 +5,7 @@
  */
 
 #include "Module.h"
+#include "ParameterRulesRegistry.h"
 #include "Platform/File.h"
 #include "Tools/Streams/InStreams.h"
 #include <cctype>
@@ -63,4 +64,10 @@ void loadModuleParameters(Streamable& parameters, const char* moduleName, const 
   }
   InMapFile stream(path);
   stream >> parameters;
+  if(const ParameterRulesRegistration::Check check = ParameterRulesRegistration::find(moduleName))
+  {
+    ParameterRules rules(stream);
+    check(parameters, rules);
+    rules.check();
+  }
 }

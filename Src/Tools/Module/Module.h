@@ -90,8 +90,9 @@ struct ModuleRegistration
 
 /**
  * Reads parameters from "<lowerFirst(moduleName)>.cfg" (or fileName) on the configuration search
- * path, with an optional folder prefix such as "BehaviorControl/". A missing file or any error
- * in it throws ConfigError.
+ * path, with an optional folder prefix such as "BehaviorControl/". A missing file, any error
+ * in it or a value that breaks the rules registered for moduleName (Tools/Module/
+ * ParameterRulesRegistry.h) throws ConfigError.
  */
 void loadModuleParameters(Streamable& parameters, const char* moduleName, const char* fileName, const char* prefix = nullptr);
 

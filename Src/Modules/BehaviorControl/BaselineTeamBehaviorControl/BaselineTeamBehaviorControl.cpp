@@ -6,9 +6,18 @@
 
 #include "BaselineTeamBehaviorControl.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 #include <algorithm>
 
 MAKE_MODULE(BaselineTeamBehaviorControl, behaviorControl);
+
+MAKE_PARAMETER_RULES(BaselineTeamBehaviorControl, BaselineTeamBehaviorControlModule::Parameters, parameters, rules)
+{
+  rules.within("defenderNumber", parameters.defenderNumber, 1, MAX_NUM_PLAYERS);
+  rules.nonNegative("hysteresis", parameters.hysteresis);
+  rules.nonNegative("ballSeenTimeout", parameters.ballSeenTimeout);
+  rules.nonNegative("unknownBallDistance", parameters.unknownBallDistance);
+}
 
 void BaselineTeamBehaviorControl::update(TeamBehaviorStatus& teamBehaviorStatus)
 {

@@ -6,11 +6,62 @@
 
 #include "OpponentDefenderObserver.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
+#include "Tools/Debugging/Debugging.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 MAKE_MODULE(OpponentDefenderObserver, behaviorControl);
+
+namespace
+{
+  /** Reports a parameter outside [min, max] (no max: the type's largest value) and clips it into the range. */
+  template<typename T>
+  void clip(const char* name, T& value, const char* unit, T min, T max = std::numeric_limits<T>::max())
+  {
+    if(value >= min && value <= max)
+      return;
+    const T clipped = std::clamp(value, min, max);
+    if(max == std::numeric_limits<T>::max())
+      OUTPUT_ERROR("OpponentDefenderObserver: " << name << " = " << value << " must be >= " << min << unit << "; using " << clipped);
+    else
+      OUTPUT_ERROR("OpponentDefenderObserver: " << name << " = " << value << " must be within [" << min << ", " << max << "]" << unit << "; using " << clipped);
+    value = clipped;
+  }
+}
+
+OpponentDefenderObserver::OpponentDefenderObserver()
+{
+  clip("standSpeed", standSpeed, " mm/s", 0.f);
+  clip("keeperDistance", keeperDistance, " mm", 0.f);
+  clip("teammateDistance", teammateDistance, " mm", 0.f);
+  clip("teammateTimeout", teammateTimeout, " ms", 0);
+  clip("keeperGap", keeperGap, " mm", 0.f);
+  clip("maxLineDistance", maxLineDistance, " mm", 0.f);
+  clip("bandDistance", bandDistance, " mm", 0.f);
+  clip("goalGap", goalGap, " mm", 0.f);
+  clip("associationDistance", associationDistance, " mm", 0.f);
+  clip("ambiguityDistance", ambiguityDistance, " mm", 0.f);
+  clip("evidenceTimeConstant", evidenceTimeConstant, " s", 0.f);
+  clip("contraryEvidenceWeight", contraryEvidenceWeight, "", 0.f);
+  clip("minEvidence", minEvidence, " s", 0.f);
+  clip("evidenceDominance", evidenceDominance, "", 1.f);
+  clip("lostTimeout", lostTimeout, " ms", 0);
+  clip("windowMargin", windowMargin, " ms", 0);
+  clip("minSamples", minSamples, "", 2); // a slope needs two observations
+  clip("maxGap", maxGap, " ms", 0);
+  clip("minIdentified", minIdentified, "", 0.f, 1.f);
+  clip("standMargin", standMargin, " mm/s", 0.f);
+  clip("moveMargin", moveMargin, " mm/s", 0.f);
+  clip("ballSeenTimeout", ballSeenTimeout, " ms", 0);
+  if(actionMapping.size() != static_cast<std::size_t>(DefenderAction::numOfActions))
+  {
+    OUTPUT_ERROR("OpponentDefenderObserver: actionMapping has " << actionMapping.size() << " entries, must have one for each of the " << static_cast<int>(DefenderAction::numOfActions) << " actions; using the identity mapping");
+    actionMapping.clear();
+    for(int action = 0; action < DefenderAction::numOfActions; ++action)
+      actionMapping.push_back(static_cast<DefenderAction::Action>(action));
+  }
+}
 
 DefenderAction::Action OpponentDefenderObserver::classify(const Vector2f& velocity, float standSpeed)
 {

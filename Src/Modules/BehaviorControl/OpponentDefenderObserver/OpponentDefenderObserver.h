@@ -37,6 +37,10 @@
  * - Mapping: the opponent's action is mapped to ours with actionMapping, its state (positions of
  *   itself and the ball, ball velocity, at the period's start) is expressed in its own frame when
  *   mirrorState is set: the paper's manual mapping, kept in the .cfg.
+ * - Parameters out of range: the constructor reports each through the error output and clips it
+ *   into its range (distances, speeds, durations and margins >= 0, evidenceDominance >= 1,
+ *   minSamples >= 2, minIdentified within [0, 1]); an actionMapping without one entry per action
+ *   is reported and replaced by the identity mapping.
  *
  * @author mcsda
  */
@@ -104,6 +108,9 @@ MODULE(OpponentDefenderObserver,
 class OpponentDefenderObserver : public OpponentDefenderObserverBase
 {
 public:
+  /** Parameters out of range are reported and clipped into it (see the file's comment). */
+  OpponentDefenderObserver();
+
   /**
    * The action for a velocity in the acting robot's own frame.
    * @param standSpeed Below this speed: stand.

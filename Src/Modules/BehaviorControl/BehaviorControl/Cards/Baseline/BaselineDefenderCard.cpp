@@ -23,6 +23,7 @@
 #include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Math/BHMath.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 
 CARD(BaselineDefenderCard,
 {,
@@ -141,3 +142,18 @@ class BaselineDefenderCard : public BaselineDefenderCardBase
 };
 
 MAKE_CARD(BaselineDefenderCard);
+
+MAKE_PARAMETER_RULES(BaselineDefenderCard, BaselineDefenderCardCard::Parameters, parameters, rules)
+{
+  rules.within("defenderNumber", parameters.defenderNumber, 1, MAX_NUM_PLAYERS);
+  rules.within("goalDistanceRatio", parameters.goalDistanceRatio, 0, 1);
+  rules.nonNegative("goalDistance.min", parameters.goalDistance.min);
+  rules.atLeast("goalDistance.max", parameters.goalDistance.max, parameters.goalDistance.min);
+  rules.nonNegative("halfWayLineMargin", parameters.halfWayLineMargin);
+  rules.nonNegative("sidelineMargin", parameters.sidelineMargin);
+  rules.nonNegative("clearRadius", parameters.clearRadius);
+  rules.nonNegative("clearHysteresis", parameters.clearHysteresis);
+  rules.positive("clearKickLength", parameters.clearKickLength);
+  rules.nonNegative("ballSeenTimeout", parameters.ballSeenTimeout);
+  rules.within("walkSpeed", parameters.walkSpeed, 0, 1);
+}

@@ -21,6 +21,7 @@
 #include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Math/BHMath.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 
 CARD(BaselineGoalkeeperCard,
 {,
@@ -126,3 +127,14 @@ class BaselineGoalkeeperCard : public BaselineGoalkeeperCardBase
 };
 
 MAKE_CARD(BaselineGoalkeeperCard);
+
+MAKE_PARAMETER_RULES(BaselineGoalkeeperCard, BaselineGoalkeeperCardCard::Parameters, parameters, rules)
+{
+  rules.nonNegative("goalLineOffset", parameters.goalLineOffset);
+  rules.nonNegative("goalPostMargin", parameters.goalPostMargin);
+  rules.nonNegative("clearDistance", parameters.clearDistance);
+  rules.nonNegative("clearHysteresis", parameters.clearHysteresis);
+  rules.positive("clearKickLength", parameters.clearKickLength);
+  rules.nonNegative("ballSeenTimeout", parameters.ballSeenTimeout);
+  rules.within("walkSpeed", parameters.walkSpeed, 0, 1);
+}

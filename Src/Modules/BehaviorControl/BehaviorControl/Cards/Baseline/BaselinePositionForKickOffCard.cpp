@@ -15,7 +15,9 @@
 #include "Representations/Communication/TeamInfo.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
 #include "Tools/Math/Pose2f.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 #include <algorithm>
+#include <string>
 #include <vector>
 
 CARD(BaselinePositionForKickOffCard,
@@ -62,3 +64,13 @@ class BaselinePositionForKickOffCard : public BaselinePositionForKickOffCardBase
 };
 
 MAKE_CARD(BaselinePositionForKickOffCard);
+
+MAKE_PARAMETER_RULES(BaselinePositionForKickOffCard, BaselinePositionForKickOffCardCard::Parameters, parameters, rules)
+{
+  const auto checkRotations = [&rules](const std::string& attribute, const std::vector<Pose2f>& poses) {
+    for(std::size_t i = 0; i < poses.size(); ++i)
+      rules.within(attribute + "[" + std::to_string(i) + "].rotation", poses[i].rotation, -pi, pi);
+  };
+  checkRotations("ownKickoffPoses", parameters.ownKickoffPoses);
+  checkRotations("opponentKickoffPoses", parameters.opponentKickoffPoses);
+}

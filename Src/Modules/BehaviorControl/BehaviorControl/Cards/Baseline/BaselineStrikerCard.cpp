@@ -23,6 +23,7 @@
 #include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Math/BHMath.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 #include <algorithm>
 
 CARD(BaselineStrikerCard,
@@ -242,3 +243,18 @@ class BaselineStrikerCard : public BaselineStrikerCardBase
 };
 
 MAKE_CARD(BaselineStrikerCard);
+
+MAKE_PARAMETER_RULES(BaselineStrikerCard, BaselineStrikerCardCard::Parameters, parameters, rules)
+{
+  rules.nonNegative("shootingDistance", parameters.shootingDistance);
+  rules.nonNegative("shootingHysteresis", parameters.shootingHysteresis);
+  rules.nonNegative("shootOvershoot", parameters.shootOvershoot);
+  rules.positive("advanceKickLength", parameters.advanceKickLength);
+  rules.nonNegative("passMinAhead", parameters.passMinAhead);
+  rules.nonNegative("passDistance.min", parameters.passDistance.min);
+  rules.atLeast("passDistance.max", parameters.passDistance.max, parameters.passDistance.min);
+  rules.within("walkSpeed", parameters.walkSpeed, 0, 1);
+  rules.within("searchTurnSpeed", parameters.searchTurnSpeed, 0, 1);
+  rules.nonNegative("freeKickDistance", parameters.freeKickDistance);
+  rules.nonNegative("ballSeenTimeout", parameters.ballSeenTimeout);
+}

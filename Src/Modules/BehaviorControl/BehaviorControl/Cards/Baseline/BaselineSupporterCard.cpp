@@ -18,6 +18,7 @@
 #include "Representations/Modeling/RobotPose.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
 #include "Tools/Math/BHMath.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 #include <algorithm>
 #include <vector>
 
@@ -92,3 +93,13 @@ class BaselineSupporterCard : public BaselineSupporterCardBase
 };
 
 MAKE_CARD(BaselineSupporterCard);
+
+MAKE_PARAMETER_RULES(BaselineSupporterCard, BaselineSupporterCardCard::Parameters, parameters, rules)
+{
+  rules.within("ballYFactor", parameters.ballYFactor, 0, 1);
+  rules.atLeast("xRange.max", parameters.xRange.max, parameters.xRange.min);
+  rules.nonNegative("sidelineMargin", parameters.sidelineMargin);
+  rules.nonNegative("minBallDistance", parameters.minBallDistance);
+  rules.nonNegative("ballSeenTimeout", parameters.ballSeenTimeout);
+  rules.within("walkSpeed", parameters.walkSpeed, 0, 1);
+}

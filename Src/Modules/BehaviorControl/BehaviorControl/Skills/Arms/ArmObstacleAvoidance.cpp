@@ -13,6 +13,7 @@
 #include "Representations/Modeling/ObstacleModel.h"
 #include "Representations/MotionControl/MotionInfo.h"
 #include "Representations/MotionControl/MotionRequest.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 
 SKILL_IMPLEMENTATION(ArmObstacleAvoidanceImpl,
 {,
@@ -100,3 +101,10 @@ class ArmObstacleAvoidanceImpl : public ArmObstacleAvoidanceImplBase
 };
 
 MAKE_SKILL_IMPLEMENTATION(ArmObstacleAvoidanceImpl);
+
+MAKE_PARAMETER_RULES(ArmObstacleAvoidanceImpl, ArmObstacleAvoidanceImplSkill::Parameters, parameters, rules)
+{
+  rules.nonNegative("stayBackTime", parameters.stayBackTime);
+  rules.nonNegative("deadTime", parameters.deadTime);
+  rules.nonNegative("distance", parameters.distance);
+}

@@ -1,0 +1,104 @@
+/**
+ * @file BehaviorParameterRulesTest.cpp
+ *
+ * The host's behaviour parameters are checked when they are loaded: a value out of range in a
+ * card's, a skill's or a module's .cfg file is a ConfigError "file:line: attribute 'x': <value>
+ * must be <rule>"; every shipped scenario passes the rules.
+ */
+
+#include "Unit/ModifiedConfig.h"
+#include "Modules/BehaviorControl/BaselineTeamBehaviorControl/BaselineTeamBehaviorControl.h"
+#include "Tools/BehaviorControl/Framework/Card/Card.h"
+#include "Tools/BehaviorControl/Framework/Skill/Skill.h"
+#include "Tools/Global.h"
+#include "Tools/Module/Blackboard.h"
+#include "Tools/Settings.h"
+#include "Tools/Streams/SimpleMap.h"
+#include <gtest/gtest.h>
+#include <string>
+
+namespace
+{
+  /** Creates the skills and cards of a robot playing a scenario; returns the ConfigError's text, "" if none. */
+  std::string behaviorError(const std::string& configDirectory, const std::string& scenario = "Default")
+  {
+    Settings settings;
+    settings.scenario = scenario;
+    Global::Scope globalScope(settings, configDirectory);
+    Blackboard blackboard;
+    Blackboard::Scope blackboardScope(blackboard);
+    try
+    {
+      SkillRegistry skills({}, "skills.cfg");
+      SkillRegistry::Scope skillScope(skills);
+      CardRegistry cards;
+    }
+    catch(const ConfigError& error)
+    {
+      return error.what();
+    }
+    return "";
+  }
+
+  /** The ConfigError's text when BaselineTeamBehaviorControl is created, "" if none. */
+  std::string teamBehaviorError(const std::string& configDirectory)
+  {
+    Settings settings;
+    Global::Scope globalScope(settings, configDirectory);
+    Blackboard blackboard;
+    Blackboard::Scope blackboardScope(blackboard);
+    try
+    {
+      BaselineTeamBehaviorControl module;
+    }
+    catch(const ConfigError& error)
+    {
+      return error.what();
+    }
+    return "";
+  }
+}
+
+TEST(BehaviorParameterRulesTest, ShippedScenariosPassTheRules)
+{
+  const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
+  for(const char* scenario : {"Default", "DirectAttack", "PassingAttack", "MCSDA"})
+    EXPECT_EQ(behaviorError(config, scenario), "") << scenario;
+  EXPECT_EQ(teamBehaviorError(config), "");
+}
+
+TEST(BehaviorParameterRulesTest, CardParameterOutOfRangeIsAnErrorAtItsLine)
+{
+  ModifiedConfig config;
+  const std::string file = "Scenarios/Default/BehaviorControl/baselineDefenderCard.cfg";
+  const int radiusLine = config.set(file, "clearRadius", "-1000");
+  const int rangeLine = config.set(file, "goalDistance", "{min = 1300; max = 1000;}");
+  EXPECT_EQ(behaviorError(config.directory()),
+    config.file(file) + ":" + std::to_string(rangeLine) + ": attribute 'goalDistance.max': 1000 must be >= 1300\n" + config.file(file) + ":" +
+      std::to_string(radiusLine) + ": attribute 'clearRadius': -1000 must be >= 0");
+}
+
+TEST(BehaviorParameterRulesTest, ScenarioOverrideIsChecked)
+{
+  ModifiedConfig config;
+  const std::string file = "Scenarios/PassingAttack/BehaviorControl/baselineStrikerCard.cfg";
+  const int line = config.set(file, "walkSpeed", "1.5");
+  EXPECT_EQ(behaviorError(config.directory(), "PassingAttack"), config.file(file) + ":" + std::to_string(line) + ": attribute 'walkSpeed': 1.5 must be within [0, 1]");
+  EXPECT_EQ(behaviorError(config.directory(), "Default"), "") << "the Default striker is another file";
+}
+
+TEST(BehaviorParameterRulesTest, SkillParameterOutOfRangeIsAnErrorAtItsLine)
+{
+  ModifiedConfig config;
+  const std::string file = "Scenarios/Default/BehaviorControl/armObstacleAvoidanceImpl.cfg";
+  const int line = config.set(file, "deadTime", "-500");
+  EXPECT_EQ(behaviorError(config.directory()), config.file(file) + ":" + std::to_string(line) + ": attribute 'deadTime': -500 must be >= 0");
+}
+
+TEST(BehaviorParameterRulesTest, ModuleParameterOutOfRangeIsAnErrorAtItsLine)
+{
+  ModifiedConfig config;
+  const std::string file = "Scenarios/Default/baselineTeamBehaviorControl.cfg";
+  const int line = config.set(file, "defenderNumber", "7");
+  EXPECT_EQ(teamBehaviorError(config.directory()), config.file(file) + ":" + std::to_string(line) + ": attribute 'defenderNumber': 7 must be within [1, 6]");
+}
