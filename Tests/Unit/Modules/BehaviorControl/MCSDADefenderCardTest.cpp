@@ -4,10 +4,12 @@
  * Tests of the MCSDA defender on the shipped configuration (scenario MCSDA, the starting
  * policy): the card plays for the defender in PLAYING, executes the policy's action along the
  * field axes while facing the ball, keeps it for a decision period, clears a close ball, and the
- * one-line deck change is all that separates the scenarios.
+ * one-line deck change is all that separates the scenarios; parameters out of range are reported
+ * and clipped.
  */
 
 #include "Unit/Modules/BehaviorControl/BaselineTestSupport.h"
+#include "Unit/ModifiedConfig.h"
 #include "Unit/TemporaryFolder.h"
 #include "Representations/BehaviorControl/DefenderAction.h"
 #include <gtest/gtest.h>
@@ -119,4 +121,24 @@ TEST(MCSDADefenderCardTest, AnInvalidPolicyIsReportedAndNotFollowed)
     EXPECT_EQ(defender.motion().motion, MotionRequest::walkAtRelativeSpeed);
     EXPECT_NEAR(defender.motion().walkSpeed.translation.norm(), 0.f, 1e-4f) << "turning on the spot";
   }
+}
+
+TEST(MCSDADefenderCardTest, ParametersOutOfRangeAreReportedAndClipped)
+{
+  ModifiedConfig config;
+  const std::string file = "Scenarios/Default/BehaviorControl/mcsdaDefenderCard.cfg";
+  config.set(file, "defenderNumber", "9");
+  config.set(file, "clearDistance", "-600");
+  config.set(file, "ballSeenTimeout", "-1");
+  testing::internal::CaptureStderr();
+  BaselineRobot defender(2, "MCSDA", config.directory());
+  const std::string errors = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(errors,
+    "Error: MCSDADefenderCard: defenderNumber = 9 must be within [1, 6]; the card plays for no robot\n"
+    "Error: MCSDADefenderCard: clearDistance = -600 must be >= 0 mm; using 0\n"
+    "Error: MCSDADefenderCard: ballSeenTimeout = -1 must be >= 0 ms; using 0\n");
+  defender.setPose(Pose2f(0.f, -2000.f, 0.f));
+  defender.seeBall(Vector2f(0.f, 2000.f));
+  defender.play();
+  EXPECT_EQ(defender.card().rfind("MCSDADefenderCard", 0), std::string::npos) << "player 2 is not the MCSDA defender";
 }

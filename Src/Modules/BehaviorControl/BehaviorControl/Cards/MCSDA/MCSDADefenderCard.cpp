@@ -60,7 +60,11 @@ CARD(MCSDADefenderCard,
 class MCSDADefenderCard : public MCSDADefenderCardBase
 {
 public:
-  /** Bad motion parameters are reported once; the card then stands instead of walking with them. */
+  /**
+   * Bad motion parameters are reported once; the card then stands instead of walking with them.
+   * A negative clearDistance, clearHysteresis or ballSeenTimeout is reported and becomes 0; a
+   * defenderNumber that is no player number is reported (the card then plays for no robot).
+   */
   MCSDADefenderCard()
   {
     for(const DefenderMotion::ParameterProblem& problem : DefenderMotion::parameterProblems(motion))
@@ -68,10 +72,24 @@ public:
       OUTPUT_ERROR("MCSDADefenderCard: motion." << problem.attribute << " = " << problem.value << " must be " << problem.rule << "; the defender stands");
       motionValid = false;
     }
+    if(defenderNumber < 1 || defenderNumber > MAX_NUM_PLAYERS)
+      OUTPUT_ERROR("MCSDADefenderCard: defenderNumber = " << defenderNumber << " must be within [1, " << MAX_NUM_PLAYERS << "]; the card plays for no robot");
+    clipToZero("clearDistance", clearDistance, " mm");
+    clipToZero("clearHysteresis", clearHysteresis, " mm");
+    clipToZero("ballSeenTimeout", ballSeenTimeout, " ms");
   }
 
 private:
   bool motionValid = true;
+
+  /** Reports a negative parameter and sets it to 0. */
+  template<typename T> static void clipToZero(const char* name, T& value, const char* unit)
+  {
+    if(value >= T(0))
+      return;
+    OUTPUT_ERROR("MCSDADefenderCard: " << name << " = " << value << " must be >= 0" << unit << "; using 0");
+    value = T(0);
+  }
 
   bool preconditions() const override
   {
