@@ -55,7 +55,7 @@ DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : 
   OpponentDefenderObserverModule::Parameters parameters;
   loadModuleParameters(parameters, "OpponentDefenderObserver", nullptr);
   standSpeed = parameters.standSpeed;
-  actionMapping = parameters.actionMapping;
+  actionMapping = OpponentDefenderObserver::usableActionMapping(parameters.actionMapping);
   // Demonstrations are cut into the defender's decision periods (DefenderAction::decisionPeriod).
   decisionPeriod = readDecisionPeriod();
   obstacleRange = model.perception.oracle ? std::numeric_limits<float>::max() : model.perception.obstacleMaxDistance;

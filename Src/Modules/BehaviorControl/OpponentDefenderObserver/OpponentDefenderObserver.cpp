@@ -55,12 +55,19 @@ OpponentDefenderObserver::OpponentDefenderObserver()
   clip("moveMargin", moveMargin, " mm/s", 0.f);
   clip("ballSeenTimeout", ballSeenTimeout, " ms", 0);
   if(actionMapping.size() != static_cast<std::size_t>(DefenderAction::numOfActions))
-  {
-    OUTPUT_ERROR("OpponentDefenderObserver: actionMapping has " << actionMapping.size() << " entries, must have one for each of the " << static_cast<int>(DefenderAction::numOfActions) << " actions; using the identity mapping");
-    actionMapping.clear();
-    for(int action = 0; action < DefenderAction::numOfActions; ++action)
-      actionMapping.push_back(static_cast<DefenderAction::Action>(action));
-  }
+    OUTPUT_ERROR("OpponentDefenderObserver: actionMapping has " << actionMapping.size() << " entries, must have one for each of the "
+                                                                << static_cast<int>(DefenderAction::numOfActions) << " actions; using the identity mapping");
+  actionMapping = usableActionMapping(actionMapping);
+}
+
+std::vector<DefenderAction::Action> OpponentDefenderObserver::usableActionMapping(const std::vector<DefenderAction::Action>& mapping)
+{
+  if(mapping.size() == static_cast<std::size_t>(DefenderAction::numOfActions))
+    return mapping;
+  std::vector<DefenderAction::Action> identity;
+  for(int action = 0; action < DefenderAction::numOfActions; ++action)
+    identity.push_back(static_cast<DefenderAction::Action>(action));
+  return identity;
 }
 
 DefenderAction::Action OpponentDefenderObserver::classify(const Vector2f& velocity, float standSpeed)

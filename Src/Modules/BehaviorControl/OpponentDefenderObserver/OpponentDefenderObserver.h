@@ -111,6 +111,9 @@ public:
   /** Parameters out of range are reported and clipped into it (see the file's comment). */
   OpponentDefenderObserver();
 
+  /** The mapping if it has one entry per action, else the identity mapping (the module and the evaluation's ground truth use this). */
+  static std::vector<DefenderAction::Action> usableActionMapping(const std::vector<DefenderAction::Action>& mapping);
+
   /**
    * The action for a velocity in the acting robot's own frame.
    * @param standSpeed Below this speed: stand.

@@ -2,7 +2,8 @@
  * @file OpponentDefenderObserverParametersTest.cpp
  *
  * On a robot, the observer's parameters out of range are reported through the error output and
- * clipped into their ranges; an actionMapping of the wrong length becomes the identity mapping.
+ * clipped into their ranges; an actionMapping of the wrong length becomes the identity mapping
+ * (for the evaluation's ground truth too).
  */
 
 #include "Unit/ModifiedConfig.h"
@@ -71,4 +72,7 @@ TEST(OpponentDefenderObserverParametersTest, ActionMappingOfTheWrongLengthBecome
   ASSERT_EQ(observer->actionMapping.size(), 5u);
   for(int action = 0; action < DefenderAction::numOfActions; ++action)
     EXPECT_EQ(observer->actionMapping[action], static_cast<DefenderAction::Action>(action));
+  EXPECT_EQ(OpponentDefenderObserver::usableActionMapping({DefenderAction::moveDown}), observer->actionMapping) << "the evaluation's ground truth maps alike";
+  const std::vector<DefenderAction::Action> swapped = {DefenderAction::stand, DefenderAction::moveDown, DefenderAction::moveUp, DefenderAction::moveRight, DefenderAction::moveLeft};
+  EXPECT_EQ(OpponentDefenderObserver::usableActionMapping(swapped), swapped);
 }
