@@ -72,9 +72,9 @@ TEST(BehaviorParameterRulesTest, CardParameterOutOfRangeIsAnErrorAtItsLine)
   ModifiedConfig config;
   const std::string file = "Scenarios/Default/BehaviorControl/baselineDefenderCard.cfg";
   const int radiusLine = config.set(file, "clearRadius", "-1000");
-  const int rangeLine = config.set(file, "goalDistance", "{min = 1300; max = 1000;}");
+  const int rangeLine = config.set(file, "goalDistance", "{min = 4000"); // the rest of the line: "; max = 3500;};"
   EXPECT_EQ(behaviorError(config.directory()),
-    config.file(file) + ":" + std::to_string(rangeLine) + ": attribute 'goalDistance.max': 1000 must be >= 1300\n" + config.file(file) + ":" +
+    config.file(file) + ":" + std::to_string(rangeLine) + ": attribute 'goalDistance.max': 3500 must be >= 4000\n" + config.file(file) + ":" +
       std::to_string(radiusLine) + ": attribute 'clearRadius': -1000 must be >= 0");
 }
 
