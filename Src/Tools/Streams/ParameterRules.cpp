@@ -39,7 +39,7 @@ void ParameterRules::oneOf(const std::string& attribute, const std::string& valu
   std::string list;
   for(const std::string& name : names)
     list += (list.empty() ? "" : ", ") + name;
-  report(attribute, "'" + Messages::cut(value) + "'", "one of: " + list);
+  report(attribute, "'" + Messages::cut(value) + "'", names.empty() ? "one of a list that is empty here" : "one of: " + list);
 }
 
 void ParameterRules::broken(const std::string& attribute, double value, const std::string& rule)

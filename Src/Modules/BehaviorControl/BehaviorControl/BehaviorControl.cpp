@@ -8,12 +8,56 @@
 #include "Tools/Messages.h"
 #include "Platform/File.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
+#include "Tools/Module/ParameterRulesRegistry.h"
 #include "Tools/Streams/InStreams.h"
 
 MAKE_MODULE(BehaviorControl, behaviorControl, &BehaviorControl::addBehaviorInfo);
 
+MAKE_PARAMETER_RULES(BehaviorControl, BehaviorControlModule::Parameters, parameters, rules)
+{
+  std::vector<std::string> cards;
+  for(const auto* descriptor : CardRegistry::descriptors())
+    cards.emplace_back(descriptor->name);
+  rules.oneOf("rootCard", parameters.rootCard, cards);
+}
+
 namespace
 {
+  /** Skill -> the names of its implementations, of all linked into the program. */
+  std::map<std::string, std::vector<std::string>> implementationsOfSkills()
+  {
+    std::map<std::string, std::vector<std::string>> implementations;
+    for(const SkillImplementationDescriptor* descriptor : SkillImplementationDescriptor::all())
+    {
+      std::vector<SkillImplementsEntry> skills;
+      descriptor->getImplements(skills);
+      for(const SkillImplementsEntry& entry : skills)
+        implementations[entry.skill].emplace_back(descriptor->name);
+    }
+    return implementations;
+  }
+
+  /** A choice must name a skill of several implementations and one of them. */
+  void checkSkillChoices(const InMap& stream, const SkillsConfiguration& configuration)
+  {
+    const std::map<std::string, std::vector<std::string>> implementations = implementationsOfSkills();
+    std::vector<std::string> choosable;
+    for(const auto& [skill, names] : implementations)
+      if(names.size() > 1)
+        choosable.push_back(skill);
+    ParameterRules rules(stream);
+    for(std::size_t i = 0; i < configuration.skillImplementations.size(); ++i)
+    {
+      const SkillImplementationChoice& choice = configuration.skillImplementations[i];
+      const std::string at = "skillImplementations[" + std::to_string(i) + "].";
+      rules.oneOf(at + "skill", choice.skill, choosable);
+      const auto names = implementations.find(choice.skill);
+      if(names != implementations.end() && names->second.size() > 1)
+        rules.oneOf(at + "implementation", choice.implementation, names->second);
+    }
+    rules.check();
+  }
+
   std::map<std::string, std::string> loadSkillChoices(std::string& path)
   {
     path = File::findConfigFile("BehaviorControl/skills.cfg");
@@ -22,6 +66,7 @@ namespace
     SkillsConfiguration configuration;
     InMapFile stream(path);
     stream >> configuration;
+    checkSkillChoices(stream, configuration);
     std::map<std::string, std::string> choices;
     for(const SkillImplementationChoice& choice : configuration.skillImplementations)
       choices[choice.skill] = choice.implementation;

@@ -8,6 +8,7 @@
 
 #include "Unit/ModifiedConfig.h"
 #include "Modules/BehaviorControl/BaselineTeamBehaviorControl/BaselineTeamBehaviorControl.h"
+#include "Modules/BehaviorControl/BehaviorControl/BehaviorControl.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
 #include "Tools/BehaviorControl/Framework/Skill/Skill.h"
 #include "Tools/Global.h"
@@ -40,8 +41,8 @@ namespace
     return "";
   }
 
-  /** The ConfigError's text when BaselineTeamBehaviorControl is created, "" if none. */
-  std::string teamBehaviorError(const std::string& configDirectory)
+  /** The ConfigError's text when the module is created, "" if none. */
+  template<typename Module> std::string moduleError(const std::string& configDirectory)
   {
     Settings settings;
     Global::Scope globalScope(settings, configDirectory);
@@ -49,13 +50,18 @@ namespace
     Blackboard::Scope blackboardScope(blackboard);
     try
     {
-      BaselineTeamBehaviorControl module;
+      Module module;
     }
     catch(const ConfigError& error)
     {
       return error.what();
     }
     return "";
+  }
+
+  std::string teamBehaviorError(const std::string& configDirectory)
+  {
+    return moduleError<BaselineTeamBehaviorControl>(configDirectory);
   }
 }
 
@@ -101,4 +107,26 @@ TEST(BehaviorParameterRulesTest, ModuleParameterOutOfRangeIsAnErrorAtItsLine)
   const std::string file = "Scenarios/Default/baselineTeamBehaviorControl.cfg";
   const int line = config.set(file, "defenderNumber", "7");
   EXPECT_EQ(teamBehaviorError(config.directory()), config.file(file) + ":" + std::to_string(line) + ": attribute 'defenderNumber': 7 must be within [1, 6]");
+}
+
+TEST(BehaviorParameterRulesTest, RootCardAndSkillChoicesAreNamesThereAreAtTheirLines)
+{
+  const std::string shipped = std::string(MCSDA_SOURCE_DIR) + "/Config";
+  EXPECT_EQ(moduleError<BehaviorControl>(shipped), "");
+  {
+    ModifiedConfig config;
+    const std::string file = "Scenarios/Default/behaviorControl.cfg";
+    const int line = config.set(file, "rootCard", "NoSuchCard");
+    const std::string error = moduleError<BehaviorControl>(config.directory());
+    EXPECT_EQ(error.rfind(config.file(file) + ":" + std::to_string(line) + ": attribute 'rootCard': 'NoSuchCard' must be one of: ", 0), 0u) << error;
+    EXPECT_NE(error.find("GameControlCard"), std::string::npos) << error;
+  }
+  {
+    // No skill of this host has several implementations, so no choice is one.
+    ModifiedConfig config;
+    const std::string file = "Scenarios/Default/BehaviorControl/skills.cfg";
+    const int line = config.set(file, "skillImplementations", "[{skill = Stand; implementation = StandImpl;}]");
+    EXPECT_EQ(moduleError<BehaviorControl>(config.directory()),
+      config.file(file) + ":" + std::to_string(line) + ": attribute 'skillImplementations[0].skill': 'Stand' must be one of a list that is empty here");
+  }
 }
