@@ -38,4 +38,4 @@ expect_failure(unknownModule Scenarios/Default/threads.cfg "provider = FieldBall
 expect_failure(unknownCard Scenarios/Default/BehaviorControl/gameplayCard.cfg "    BaselineStrikerCard," "    StrikerCard,"
                "gameplayCard.cfg:[0-9]+: .*unknown card 'StrikerCard'")
 expect_failure(unknownRootCard Scenarios/Default/behaviorControl.cfg "rootCard = GameControlCard;" "rootCard = GameCard;"
-               "rootCard 'GameCard' is not a card")
+               "behaviorControl.cfg:[0-9]+: attribute 'rootCard': 'GameCard' must be one of: ")

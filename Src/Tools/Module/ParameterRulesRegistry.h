@@ -34,5 +34,8 @@ public:
 #define MAKE_PARAMETER_RULES(Name, ParametersType, parameters, rules) \
   static void check##Name##Parameters(const ParametersType& parameters, ParameterRules& rules); \
   static const ParameterRulesRegistration the##Name##ParameterRules(#Name, \
-    [](const Streamable& mcsdaParameters, ParameterRules& mcsdaRules) { check##Name##Parameters(static_cast<const ParametersType&>(mcsdaParameters), mcsdaRules); }); \
+    [](const Streamable& mcsdaParameters, ParameterRules& mcsdaRules) { \
+      if(const auto* mcsdaTyped = dynamic_cast<const ParametersType*>(&mcsdaParameters)) /* another type read under the name: not these rules' */ \
+        check##Name##Parameters(*mcsdaTyped, mcsdaRules); \
+    }); \
   static void check##Name##Parameters(const ParametersType& parameters, ParameterRules& rules)

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include "Tools/Messages.h"
 #include <gtest/gtest.h>
 
 using namespace TrainingTestSupport;
@@ -90,7 +91,7 @@ TEST(RolloutBackendsTest, ABackEndsParameterFileIsReadStrictly)
     EXPECT_NE(std::string(error.what()).find("missing attribute 'learnerSpeed'"), std::string::npos) << error.what();
   }
   parameters.rolloutsDirectory = folder + "/none";
-  EXPECT_THROW(RolloutEvaluator(model(), parameters, 1), ConfigError) << "a missing file too";
+  EXPECT_THROW(RolloutEvaluator(model(), parameters, 1), UnreadableFileError) << "a missing file: the one wording of every reader";
 }
 
 TEST(RolloutEvaluatorTest, LabelsTheActionTowardsTheBallOnBothBackends)
