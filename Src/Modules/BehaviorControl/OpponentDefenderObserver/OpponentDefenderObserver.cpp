@@ -55,7 +55,7 @@ OpponentDefenderObserver::OpponentDefenderObserver()
   clip("moveMargin", moveMargin, " mm/s", 0.f);
   clip("ballSeenTimeout", ballSeenTimeout, " ms", 0);
   if(actionMapping.size() != static_cast<std::size_t>(DefenderAction::numOfActions))
-    OUTPUT_ERROR("OpponentDefenderObserver: actionMapping has " << actionMapping.size() << " entries, must have one for each of the "
+    OUTPUT_ERROR("OpponentDefenderObserver: actionMapping has " << static_cast<int>(actionMapping.size()) << " entries, must have one for each of the "
                                                                 << static_cast<int>(DefenderAction::numOfActions) << " actions; using the identity mapping");
   actionMapping = usableActionMapping(actionMapping);
 }
