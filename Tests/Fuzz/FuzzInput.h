@@ -62,4 +62,24 @@ namespace FuzzInput
     for(std::size_t i = 0; i < 4; ++i)
       bytes[end - 4 + i] = static_cast<char>(crc >> (8 * i));
   }
+
+  /** The file's trailing CRC-32 made to match its bytes. */
+  inline std::string withFileCrc32(std::string bytes)
+  {
+    sealCrc32(bytes, 0, bytes.size());
+    return bytes;
+  }
+
+  /**
+   * Reads the input as it is, then, if that changes it, with its checksums made to match
+   * (seal: the bytes with their checksums recomputed), so that the fuzzer gets past them.
+   */
+  template<typename Read, typename Seal> void asItIsAndSealed(const std::uint8_t* data, std::size_t size, Read read, Seal seal)
+  {
+    const std::string bytes = text(data, size);
+    read(bytes);
+    const std::string sealed = seal(bytes);
+    if(sealed != bytes)
+      read(sealed);
+  }
 }

@@ -47,10 +47,6 @@ namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  const std::string bytes = FuzzInput::text(data, size);
-  read(bytes);
-  const std::string withChecksums = sealed(bytes);
-  if(withChecksums != bytes)
-    read(withChecksums);
+  FuzzInput::asItIsAndSealed(data, size, read, sealed);
   return 0;
 }

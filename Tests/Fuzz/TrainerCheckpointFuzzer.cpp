@@ -38,11 +38,6 @@ namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  const std::string bytes = FuzzInput::text(data, size);
-  decode(bytes);
-  std::string sealed = bytes;
-  FuzzInput::sealCrc32(sealed, 0, sealed.size());
-  if(sealed != bytes)
-    decode(sealed);
+  FuzzInput::asItIsAndSealed(data, size, decode, FuzzInput::withFileCrc32);
   return 0;
 }

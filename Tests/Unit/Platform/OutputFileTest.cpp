@@ -7,6 +7,7 @@
  */
 
 #include "Unit/Platform/FifoReader.h"
+#include "Unit/Platform/FileKinds.h"
 #include "Unit/TemporaryFolder.h"
 #include "Platform/File.h"
 #include "Platform/OutputFile.h"
@@ -20,6 +21,9 @@
 
 namespace
 {
+  using FileKinds::isLink;
+  using FileKinds::isCharacterDevice;
+  using FileKinds::namesIn;
   std::string contentOf(const std::string& path)
   {
     std::ifstream in(path, std::ios::binary);
@@ -31,28 +35,6 @@ namespace
   void put(const std::string& path, const std::string& content)
   {
     std::ofstream(path, std::ios::binary) << content;
-  }
-
-  bool isLink(const std::string& path)
-  {
-    struct stat info;
-    return lstat(path.c_str(), &info) == 0 && S_ISLNK(info.st_mode);
-  }
-
-  bool isCharacterDevice(const std::string& path)
-  {
-    struct stat info;
-    return lstat(path.c_str(), &info) == 0 && S_ISCHR(info.st_mode);
-  }
-
-  /** The names in the folder, sorted. */
-  std::vector<std::string> namesIn(const std::filesystem::path& folder)
-  {
-    std::vector<std::string> names;
-    for(const auto& entry : std::filesystem::directory_iterator(folder))
-      names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
   }
 
   std::string errorOf(const std::string& path, const std::string& content)

@@ -5,24 +5,15 @@
  */
 
 #include "DefenderActionProvider.h"
-#include "Tools/Debugging/Debugging.h"
+#include "Tools/BehaviorControl/ClippedParameter.h"
 #include <algorithm>
 
 MAKE_MODULE(DefenderActionProvider, behaviorControl);
 
 DefenderActionProvider::DefenderActionProvider()
 {
-  if(decisionPeriod < minDecisionPeriod || decisionPeriod > maxDecisionPeriod)
-  {
-    const int clipped = std::clamp(decisionPeriod, minDecisionPeriod, maxDecisionPeriod);
-    OUTPUT_ERROR("DefenderActionProvider: decisionPeriod = " << decisionPeriod << " must be within [" << minDecisionPeriod << ", " << maxDecisionPeriod << "] ms; using " << clipped);
-    decisionPeriod = clipped;
-  }
-  if(ballSeenTimeout < 0)
-  {
-    OUTPUT_ERROR("DefenderActionProvider: ballSeenTimeout = " << ballSeenTimeout << " must be >= 0 ms; using 0");
-    ballSeenTimeout = 0;
-  }
+  ClippedParameter::clip("DefenderActionProvider", "decisionPeriod", decisionPeriod, " ms", minDecisionPeriod, maxDecisionPeriod);
+  ClippedParameter::clip("DefenderActionProvider", "ballSeenTimeout", ballSeenTimeout, " ms", 0);
 }
 
 DefenderFeatures DefenderActionProvider::features(const RobotPose& robotPose, const FieldBall& fieldBall, const BallModel& ballModel, bool useOwnBall)

@@ -5,6 +5,7 @@
  */
 
 #include "OpponentDefenderObserver.h"
+#include "Tools/BehaviorControl/ClippedParameter.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Debugging/Debugging.h"
 #include <algorithm>
@@ -15,18 +16,9 @@ MAKE_MODULE(OpponentDefenderObserver, behaviorControl);
 
 namespace
 {
-  /** Reports a parameter outside [min, max] (no max: the type's largest value) and clips it into the range. */
-  template<typename T>
-  void clip(const char* name, T& value, const char* unit, T min, T max = std::numeric_limits<T>::max())
+  template<typename T> void clip(const char* name, T& value, const char* unit, T min, T max = std::numeric_limits<T>::max())
   {
-    if(value >= min && value <= max)
-      return;
-    const T clipped = std::clamp(value, min, max);
-    if(max == std::numeric_limits<T>::max())
-      OUTPUT_ERROR("OpponentDefenderObserver: " << name << " = " << value << " must be >= " << min << unit << "; using " << clipped);
-    else
-      OUTPUT_ERROR("OpponentDefenderObserver: " << name << " = " << value << " must be within [" << min << ", " << max << "]" << unit << "; using " << clipped);
-    value = clipped;
+    ClippedParameter::clip("OpponentDefenderObserver", name, value, unit, min, max);
   }
 }
 

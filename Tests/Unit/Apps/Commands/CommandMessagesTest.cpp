@@ -8,6 +8,7 @@
 
 #include "Unit/Apps/Commands/ProgramSupport.h"
 #include "Unit/CommandTestSupport.h"
+#include "Unit/Platform/FileKinds.h"
 #include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -20,6 +21,8 @@
 
 namespace
 {
+  using FileKinds::isCharacterDevice;
+  using FileKinds::namesIn;
   const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
   const std::string policy = config + "/Policies/mcsdaDefender.cfg";
 
@@ -38,21 +41,6 @@ namespace
     std::istringstream lines(text);
     for(std::string line; std::getline(lines, line);)
       EXPECT_EQ(line.rfind(prefix, 0), 0u) << line;
-  }
-
-  bool isCharacterDevice(const std::string& path)
-  {
-    struct stat info;
-    return lstat(path.c_str(), &info) == 0 && S_ISCHR(info.st_mode);
-  }
-
-  std::vector<std::string> namesIn(const std::filesystem::path& folder)
-  {
-    std::vector<std::string> names;
-    for(const auto& entry : std::filesystem::directory_iterator(folder))
-      names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
   }
 
   /** Runs in the folder as the current one (a file named "-" would land there). */

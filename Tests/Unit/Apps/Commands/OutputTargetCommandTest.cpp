@@ -8,6 +8,7 @@
 
 #include "Unit/Apps/Commands/ProgramSupport.h"
 #include "Unit/Platform/FifoReader.h"
+#include "Unit/Platform/FileKinds.h"
 #include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -18,6 +19,7 @@ using namespace ProgramSupport;
 
 namespace
 {
+  using FileKinds::isCharacterDevice;
   const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
 
   /** A short match's arguments with the extra ones. */
@@ -35,12 +37,6 @@ namespace
       if(entry.path().filename().string().find(part) != std::string::npos)
         return true;
     return false;
-  }
-
-  bool isCharacterDevice(const std::string& path)
-  {
-    struct stat info;
-    return lstat(path.c_str(), &info) == 0 && S_ISCHR(info.st_mode);
   }
 }
 

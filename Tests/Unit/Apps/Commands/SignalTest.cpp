@@ -7,6 +7,7 @@
  */
 
 #include "Unit/Apps/Commands/ProgramSupport.h"
+#include "Unit/Platform/FileKinds.h"
 #include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -19,6 +20,7 @@ using namespace ProgramSupport;
 
 namespace
 {
+  using FileKinds::namesIn;
   const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
 
   /** Whether the process catches SIGINT and SIGTERM now (its SigCgt mask in /proc). */
@@ -52,15 +54,6 @@ namespace
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return true;
-  }
-
-  std::vector<std::string> namesIn(const std::filesystem::path& folder)
-  {
-    std::vector<std::string> names;
-    for(const auto& entry : std::filesystem::directory_iterator(folder))
-      names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
   }
 
   /** A match with --log over an earlier log, stopped by the signal once its log is begun. */

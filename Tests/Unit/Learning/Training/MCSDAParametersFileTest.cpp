@@ -43,13 +43,7 @@ TEST(MCSDAParametersFileTest, McsdaCfgRanges)
   expectError("Learning/mcsda.cfg", "iterations", "-1", "-1 must be >= 0");
   expectError("Learning/mcsda.cfg", "classifier", "bogus", "'bogus' must be one of: tree, forest");
   expectError("Learning/mcsda.cfg", "classifier", "knn", "'knn' must be one of: tree, forest");
-  expectError(
-    "Learning/mcsda.cfg", "backend", "bogus", "'bogus' must be one of: " + [] {
-      std::string list;
-      for(const std::string& name : RolloutBackends::names())
-        list += (list.empty() ? "" : ", ") + name;
-      return list;
-    }());
+  expectError("Learning/mcsda.cfg", "backend", "bogus", "'bogus' must be one of: " + RolloutBackends::listed());
   expectError("Learning/mcsda.cfg", "ballPositionNoise", "-1", "-1 must be >= 0");
   expectError("Learning/mcsda.cfg", "ballPositionNoise", "nan", "'nan' is not a finite number");
   expectError("Learning/mcsda.cfg", "ballVelocityNoise", "inf", "'inf' is not a finite number");

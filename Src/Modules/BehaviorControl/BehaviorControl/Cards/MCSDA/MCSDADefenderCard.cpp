@@ -26,6 +26,7 @@
 #include "Representations/Modeling/RobotPose.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
 #include "Tools/BehaviorControl/Framework/Card/CabslCard.h"
+#include "Tools/BehaviorControl/ClippedParameter.h"
 #include "Tools/BehaviorControl/DefenderMotion.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Debugging/Debugging.h"
@@ -74,22 +75,13 @@ public:
     }
     if(defenderNumber < 1 || defenderNumber > MAX_NUM_PLAYERS)
       OUTPUT_ERROR("MCSDADefenderCard: defenderNumber = " << defenderNumber << " must be within [1, " << MAX_NUM_PLAYERS << "]; the card plays for no robot");
-    clipToZero("clearDistance", clearDistance, " mm");
-    clipToZero("clearHysteresis", clearHysteresis, " mm");
-    clipToZero("ballSeenTimeout", ballSeenTimeout, " ms");
+    ClippedParameter::clip("MCSDADefenderCard", "clearDistance", clearDistance, " mm", decltype(clearDistance)(0));
+    ClippedParameter::clip("MCSDADefenderCard", "clearHysteresis", clearHysteresis, " mm", decltype(clearHysteresis)(0));
+    ClippedParameter::clip("MCSDADefenderCard", "ballSeenTimeout", ballSeenTimeout, " ms", decltype(ballSeenTimeout)(0));
   }
 
 private:
   bool motionValid = true;
-
-  /** Reports a negative parameter and sets it to 0. */
-  template<typename T> static void clipToZero(const char* name, T& value, const char* unit)
-  {
-    if(value >= T(0))
-      return;
-    OUTPUT_ERROR("MCSDADefenderCard: " << name << " = " << value << " must be >= 0" << unit << "; using 0");
-    value = T(0);
-  }
 
   bool preconditions() const override
   {
