@@ -2,7 +2,9 @@
  * @file Apps/Commands/Progress.h
  *
  * The progress line of a command on stderr: drawn, and redrawn in place, only on a terminal and
- * unless --quiet; into a file or a pipe nothing is written.
+ * unless --quiet; into a file or a pipe nothing is written. The environment variable
+ * MCSDA_PROGRESS_PREFIX is put before every line (Make/experiment names its stage there, so
+ * that the stages of a pipeline read as one display).
  */
 
 #pragma once
@@ -29,4 +31,5 @@ public:
 private:
   bool drawn;
   bool open = false;
+  std::string prefix;
 };
