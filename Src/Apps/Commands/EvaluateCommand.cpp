@@ -2,12 +2,14 @@
  * @file Apps/Commands/EvaluateCommand.cpp
  *
  * mcsda evaluate: the paper's evaluation of learned policies against a baseline policy in
- * matches with the same seeds (paired), with 95 % confidence intervals.
+ * matches with the same seeds (paired), with 95 % confidence intervals; with --head-to-head the
+ * learner's team plays the baseline's team (HeadToHeadReport).
  */
 
 #include "CommandLine.h"
 #include "Tools/Messages.h"
 #include "CommonOptions.h"
+#include "HeadToHeadReport.h"
 #include "Progress.h"
 #include "Results.h"
 #include "Learning/Evaluation/PolicyEvaluation.h"
@@ -27,7 +29,15 @@ namespace
     "policy, and compares each POLICY with the baseline match by match: the defender's average\n"
     "normalised reward (Eq. 2) with the 95 % confidence interval of the difference, the defender's and\n"
     "the team's interceptions, goals scored and conceded. The intervals are Student t intervals from 2\n"
-    "or more matches (n/a from 1, and no verdict), clipped to the reward's bounds (marked *).\n";
+    "or more matches (n/a from 1, and no verdict), clipped to the reward's bounds (marked *).\n"
+    "\n"
+    "With --head-to-head, the paper's protocol instead: the learner's team (--learner, default MCSDA),\n"
+    "its defender playing POLICY, against the baseline's team (--opponent, default MCSDA in this mode),\n"
+    "its defender playing the baseline policy; each of the N seeds is played twice, the sides swapped\n"
+    "(2N matches per POLICY). Per POLICY: both defenders' reward, interceptions (per match, sum, ratio),\n"
+    "the teams' interceptions, goals (per match, sum, wins/draws/losses, paired difference), shots and\n"
+    "possession, with Student t 95 % intervals (of paired per-seed differences where paired) and a\n"
+    "percentile bootstrap interval over seeds for the interception ratio (Docs/MCSDA.md, Head-to-head).\n";
 
   struct Options
   {
@@ -35,7 +45,7 @@ namespace
     std::vector<std::string> policies;
     std::string baseline, config, json;
     int matches = 20, threads = 2;
-    bool quiet = false, search = false;
+    bool quiet = false, search = false, headToHead = false, traces = false;
   };
 
   struct Summary
@@ -162,11 +172,17 @@ namespace
     return CommandLine::done;
   }
 
-  int run(Options options)
+  /** With --head-to-head, the opponent's default is the learner's scenario, MCSDA (opponentGiven: whether --opponent was). */
+  int run(Options options, bool opponentGiven)
   {
+    if(options.headToHead && !opponentGiven)
+      options.setup.scenarios[1] = "MCSDA";
     if(!CommonOptions::completeMatchSetup("mcsda evaluate", options.config, options.setup))
       return CommandLine::badInput;
-    return CommandLine::runLoading("mcsda evaluate", [&] { return evaluate(options); });
+    if(!options.headToHead)
+      return CommandLine::runLoading("mcsda evaluate", [&] { return evaluate(options); });
+    const HeadToHeadOptions headToHead = {options.setup, options.policies, options.baseline, options.json, options.matches, options.threads, options.quiet, options.traces};
+    return CommandLine::runLoading("mcsda evaluate", [&] { return HeadToHeadReport::evaluate(headToHead); });
   }
 
   CommandLine::Run declare(CLI::App& app)
@@ -181,13 +197,19 @@ namespace
     CommonOptions::addMatchSetup(app, options->setup);
     CommonOptions::addScene(app, options->setup.scene);
     CommonOptions::addThreads(app, options->threads);
+    CLI::Option* const opponent = app.get_option("--opponent");
+    CLI::Option* const headToHead = app.add_flag("--head-to-head", options->headToHead,
+      "the paper's protocol: the learner's team (defender: POLICY) against the baseline's team (defender: the baseline policy), each seed played with the sides "
+      "swapped; --opponent defaults to MCSDA and --matches counts seeds (2N matches per POLICY)");
+    app.add_flag("--traces", options->traces, "with --head-to-head: each defender's reward per second of play in the JSON (perMatch[].learner/baseline.trace)")->needs(headToHead);
     app.add_flag("--search", options->search,
       "also search every decision of the defender as the trainer does (K rollouts per feasible action, CONFIG/Learning/mcsda.cfg) and show how often the policy chose "
-      "the search's best action (column 'follows'); the matches stay the same");
+      "the search's best action (column 'follows'); the matches stay the same")
+      ->excludes(headToHead);
     CommonOptions::addJson(app, options->json);
     CommonOptions::addConfig(app, options->config);
     CommonOptions::addQuiet(app, options->quiet);
-    return [options](const std::vector<std::string>&) { return run(*options); };
+    return [options, opponent](const std::vector<std::string>&) { return run(*options, opponent->count() > 0); };
   }
 }
 

@@ -20,6 +20,7 @@ const std::vector<RandomStreamInfo>& RandomStreams::all()
     {RandomStream::decisionSearch, 1, "decisionSearch", "match/evaluate --search: the rollouts of a match's decisions (index: the decision's number)"},
     {RandomStream::crossValidationFolds, 1, "crossValidationFolds", "learn --compare: the stratified folds"},
     {RandomStream::classifier, 1, "classifier", "the classifier's training (seeds OpenCV's cv::RNG)"},
+    {RandomStream::ratioBootstrap, 1, "ratioBootstrap", "evaluate --head-to-head: the seeds resampled for the interception ratio's bootstrap interval"},
   };
   return streams;
 }

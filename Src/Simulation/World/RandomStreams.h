@@ -29,6 +29,7 @@ enum class RandomStream : std::uint64_t
   decisionSearch = 2006, /**< match/evaluate --search: the rollouts of a match's decisions (their number as iteration). */
   crossValidationFolds = 2007, /**< learn --compare: the stratified folds. */
   classifier = 2008, /**< The classifier's own generator (OpenCV's cv::RNG: the one other family, seeded from this stream). */
+  ratioBootstrap = 2009, /**< evaluate --head-to-head: the resampled seeds of the interception ratio's bootstrap interval. */
 };
 
 struct RandomStreamInfo

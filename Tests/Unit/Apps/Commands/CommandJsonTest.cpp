@@ -103,6 +103,11 @@ TEST(CommandJsonTest, Evaluate)
   expectJson("evaluate", {policy, "--baseline", policy, "--matches", "1", "--duration", "6", "--config", config, "--quiet"}, "evaluate");
 }
 
+TEST(CommandJsonTest, EvaluateHeadToHead)
+{
+  expectJson("evaluate", {"--head-to-head", policy, "--baseline", policy, "--matches", "1", "--duration", "6", "--config", config, "--quiet", "--traces"}, "evaluate-head-to-head");
+}
+
 TEST(CommandJsonTest, TrainWithItsIterations)
 {
   const TemporaryFolder folder;
