@@ -203,8 +203,8 @@ namespace
       "swapped; --opponent defaults to MCSDA and --matches counts seeds (2N matches per POLICY)");
     app.add_flag("--traces", options->traces, "with --head-to-head: each defender's reward per second of play in the JSON (perMatch[].learner/baseline.trace)")->needs(headToHead);
     app.add_flag("--search", options->search,
-      "also search every decision of the defender as the trainer does (K rollouts per feasible action, CONFIG/Learning/mcsda.cfg) and show how often the policy chose "
-      "the search's best action (column 'follows'); the matches stay the same")
+         "also search every decision of the defender as the trainer does (K rollouts per feasible action, CONFIG/Learning/mcsda.cfg) and show how often the policy chose "
+         "the search's best action (column 'follows'); the matches stay the same")
       ->excludes(headToHead);
     CommonOptions::addJson(app, options->json);
     CommonOptions::addConfig(app, options->config);

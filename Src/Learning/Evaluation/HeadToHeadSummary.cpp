@@ -53,11 +53,14 @@ HeadToHeadSummary HeadToHeadSummaries::summarise(const std::vector<HeadToHeadMat
   summary.rewardDifference = PolicyEvaluation::interval(pairedDifferences(matches, reward, 0.5), PolicyEvaluation::rewardDifferenceBounds);
   summary.interceptions = perMatch(matches, interceptions, countBounds);
   summary.interceptionDifference = PolicyEvaluation::interval(pairedDifferences(matches, interceptions, 0.5));
-  summary.teamInterceptions = perMatch(matches, [](const HeadToHeadSide& side) { return side.teamInterceptions; }, countBounds);
+  summary.teamInterceptions = perMatch(
+    matches, [](const HeadToHeadSide& side) { return side.teamInterceptions; }, countBounds);
   summary.goals = perMatch(matches, goals, countBounds);
   summary.goalDifference = PolicyEvaluation::interval(pairedDifferences(matches, goals, 1.0));
-  summary.shots = perMatch(matches, [](const HeadToHeadSide& side) { return side.shots; }, countBounds);
-  summary.possession = perMatch(matches, [](const HeadToHeadSide& side) { return side.possession; }, shareBounds);
+  summary.shots = perMatch(
+    matches, [](const HeadToHeadSide& side) { return side.shots; }, countBounds);
+  summary.possession = perMatch(
+    matches, [](const HeadToHeadSide& side) { return side.possession; }, shareBounds);
 
   std::vector<double> learnerPerSeed, baselinePerSeed;
   for(std::size_t m = 0; m < matches.size(); m += 2)

@@ -27,8 +27,7 @@ namespace
 TEST(HeadToHeadCommandTest, IdenticalPoliciesDifferByNothing)
 {
   std::string out, err;
-  ASSERT_EQ(runCommand("evaluate", {"--head-to-head", imitation, "--baseline", imitation, "--matches", "3", "--seed", "11", "--duration", "20", "--config", config, "--quiet",
-                                     "--traces", "--json", "-"},
+  ASSERT_EQ(runCommand("evaluate", {"--head-to-head", imitation, "--baseline", imitation, "--matches", "3", "--seed", "11", "--duration", "20", "--config", config, "--quiet", "--traces", "--json", "-"},
               out, err),
     0)
     << err;
@@ -66,7 +65,8 @@ TEST(HeadToHeadCommandTest, TextHasATableAndAVerdict)
   ASSERT_EQ(runCommand("evaluate", {"--head-to-head", imitation, "--baseline", imitation, "--matches", "2", "--duration", "6", "--config", config, "--quiet"}, out, err), 0)
     << err;
   for(const char* text : {"defender's reward", "defender's int. (sum)", "ratio ", "W/D/L ", "possession", "(MCSDA, the POLICY's defender)"})
-    EXPECT_NE(out.find(text), std::string::npos) << text << "\n" << out;
+    EXPECT_NE(out.find(text), std::string::npos) << text << "\n"
+                                                 << out;
   EXPECT_NE(out.find(imitation + ": the learner's reward is not different from the baseline's"), std::string::npos) << out;
 }
 
