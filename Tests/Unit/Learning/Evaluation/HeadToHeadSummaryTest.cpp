@@ -32,8 +32,10 @@ TEST(HeadToHeadSummaryTest, StudentTIntervalOfKnownValues)
 {
   const MeanInterval interval = PolicyEvaluation::interval({1, 2, 3, 4, 5});
   EXPECT_DOUBLE_EQ(interval.mean, 3.0);
-  EXPECT_NEAR(interval.low, 1.0368, 1e-4);
-  EXPECT_NEAR(interval.high, 4.9632, 1e-4);
+  // The exact t(4) = 2.7764 gives [1.0368, 4.9632]; the table's 2.776 (3 decimals) moves the ends by 3e-4.
+  EXPECT_NEAR(interval.low, 1.0368, 5e-4);
+  EXPECT_NEAR(interval.high, 4.9632, 5e-4);
+  EXPECT_NEAR(interval.high - interval.mean, 2.776 * std::sqrt(2.5 / 5.0), 1e-12) << "standard deviation sqrt(2.5), n = 5";
 }
 
 TEST(HeadToHeadSummaryTest, DifferencesArePairedPerSeed)
