@@ -3,11 +3,14 @@
  *
  * mcsda evaluate --head-to-head: two identical policies over a few seeds give paired differences
  * whose intervals contain 0 (exactly 0: a seed's second match is its first with the roles
- * swapped), each seed played once per side; both teams default to MCSDA; bad input gives exit 2.
+ * swapped), each seed played once per side; both teams default to MCSDA; bad input (a missing
+ * or malformed policy, an unknown scenario, an option of the other mode) gives exit 2.
  */
 
+#include "Unit/TemporaryFolder.h"
 #include "Unit/Apps/Commands/JsonSchemaCheck.h"
 #include "Unit/CommandTestSupport.h"
+#include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -75,6 +78,10 @@ TEST(HeadToHeadCommandTest, BadInputGivesExitTwo)
   std::string out, err;
   EXPECT_EQ(runCommand("evaluate", {"--head-to-head", config + "/Policies/none.cfg", "--matches", "1", "--duration", "6", "--config", config, "--quiet"}, out, err), 2);
   EXPECT_NE(err.find("none.cfg"), std::string::npos) << err;
+  const TemporaryFolder folder;
+  std::ofstream(folder.path("malformed.cfg")) << "x";
+  EXPECT_EQ(runCommand("evaluate", {"--head-to-head", imitation, "--baseline", folder.path("malformed.cfg"), "--matches", "1", "--config", config, "--quiet"}, out, err), 2);
+  EXPECT_NE(err.find("malformed.cfg:"), std::string::npos) << "file:line: " << err;
   EXPECT_EQ(runCommand("evaluate", {"--head-to-head", imitation, "--opponent", "Nobody", "--matches", "1", "--duration", "6", "--config", config, "--quiet"}, out, err), 2);
   EXPECT_NE(err.find("Nobody"), std::string::npos) << err;
   EXPECT_EQ(runCommand("evaluate", {"--head-to-head", imitation, "--search", "--matches", "1", "--config", config, "--quiet"}, out, err), 2) << "--search is not for this mode";
