@@ -39,3 +39,5 @@ expect_failure(unknownCard Scenarios/Default/BehaviorControl/gameplayCard.cfg " 
                "gameplayCard.cfg:[0-9]+: .*unknown card 'StrikerCard'")
 expect_failure(unknownRootCard Scenarios/Default/behaviorControl.cfg "rootCard = GameControlCard;" "rootCard = GameCard;"
                "behaviorControl.cfg:[0-9]+: attribute 'rootCard': 'GameCard' must be one of: ")
+expect_failure(heldOutSeedsUsed Learning/seeds.cfg "first = 100001; last = 100040;" "first = 60; last = 100040;"
+               "seeds.cfg: the held-out seeds 60-100040 overlap the seeds 1-100 used for collecting the demonstrations")

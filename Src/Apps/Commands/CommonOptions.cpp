@@ -5,6 +5,9 @@
 #include "CommonOptions.h"
 #include "Platform/File.h"
 #include "Scenarios.h"
+#include "Learning/Evaluation/SeedRegistry.h"
+#include "Tools/Messages.h"
+#include "Tools/Streams/SimpleMap.h"
 #include "Simulation/Match/Match.h"
 #include <iostream>
 #include <cmath>
@@ -150,4 +153,41 @@ bool CommonOptions::completeMatchSetup(const std::string& command, const std::st
   if(!unknown.empty())
     std::cerr << command << ": " << unknown << "\n";
   return unknown.empty();
+}
+
+std::vector<std::uint64_t> CommonOptions::seriesSeeds(std::uint64_t first, int count)
+{
+  std::vector<std::uint64_t> seeds;
+  for(int i = 0; i < count; ++i)
+    seeds.push_back(first + static_cast<std::uint64_t>(i));
+  return seeds;
+}
+
+void CommonOptions::addHeldOut(CLI::App& app, bool& heldOut)
+{
+  app.add_flag("--held-out", heldOut, "refuse seeds that the seed registry CONFIG/Learning/seeds.cfg lists as used for collecting, training or choosing parameters");
+}
+
+bool CommonOptions::checkHeldOut(const std::string& command, bool heldOut, const std::string& configDirectory, const std::vector<std::uint64_t>& seeds)
+{
+  if(!heldOut)
+    return true;
+  const std::string file = configDirectory + "/Learning/seeds.cfg";
+  try
+  {
+    const SeedRegistry registry = SeedRegistry::read(file);
+    const std::string used = registry.firstUsed(seeds);
+    if(used.empty())
+      return true;
+    std::cerr << command << ": --held-out: " << used << " (" << file << "; the held-out seeds are " << registry.heldOutRange() << ")\n";
+  }
+  catch(const ConfigError& error)
+  {
+    std::cerr << command << ": --held-out: " << error.what() << "\n";
+  }
+  catch(const UnreadableFileError& error)
+  {
+    std::cerr << command << ": --held-out: " << error.what() << "\n";
+  }
+  return false;
 }

@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 struct MatchSetup;
 
@@ -62,6 +63,19 @@ namespace CommonOptions
 
   /** --matches N: matches played with the seeds S, S+1, ... */
   CLI::Option* addMatches(CLI::App& app, int& matches);
+
+  /** The seeds of a series of matches: first, first + 1, ... (count of them). */
+  std::vector<std::uint64_t> seriesSeeds(std::uint64_t first, int count);
+
+  /** --held-out: refuse the seeds the seed registry lists as used (checkHeldOut). */
+  void addHeldOut(CLI::App& app, bool& heldOut);
+
+  /**
+   * With heldOut, whether none of the seeds is used by CONFIG/Learning/seeds.cfg (SeedRegistry);
+   * if one is, or the registry is bad, false and the message printed after "COMMAND: --held-out: "
+   * (the command exits with CommandLine::badInput). True without heldOut.
+   */
+  bool checkHeldOut(const std::string& command, bool heldOut, const std::string& configDirectory, const std::vector<std::uint64_t>& seeds);
 
   /** --camera C and --size WxH of rendered pictures. */
   void addPicture(CLI::App& app, std::string& camera, int& width, int& height);

@@ -36,6 +36,7 @@ namespace
     std::string baseline, config, json;
     int matches = 20, threads = 2;
     bool quiet = false, search = false;
+    bool heldOut = false;
   };
 
   struct Summary
@@ -166,6 +167,8 @@ namespace
   {
     if(!CommonOptions::completeMatchSetup("mcsda evaluate", options.config, options.setup))
       return CommandLine::badInput;
+    if(!CommonOptions::checkHeldOut("mcsda evaluate", options.heldOut, options.setup.configDirectory, CommonOptions::seriesSeeds(options.setup.seed, options.matches)))
+      return CommandLine::badInput;
     return CommandLine::runLoading("mcsda evaluate", [&] { return evaluate(options); });
   }
 
@@ -178,6 +181,7 @@ namespace
     app.add_option("--baseline", options->baseline, "the baseline policy (default CONFIG/Policies/mcsdaImitation.cfg, the imitation policy)")->type_name("FILE");
     CommonOptions::addMatches(app, options->matches);
     CommonOptions::addSeed(app, options->setup.seed);
+    CommonOptions::addHeldOut(app, options->heldOut);
     CommonOptions::addMatchSetup(app, options->setup);
     CommonOptions::addScene(app, options->setup.scene);
     CommonOptions::addThreads(app, options->threads);

@@ -10,9 +10,12 @@
 #include "Interruption.h"
 #include "Progress.h"
 #include "Results.h"
+#include "Scenarios.h"
+#include "Learning/Policy/PolicyFile.h"
 #include "Learning/SearchLog/SearchLog.h"
 #include "Learning/SearchLog/SearchSummary.h"
 #include "Learning/Training/DecisionSearch.h"
+#include "Learning/Training/LearnerPolicy.h"
 #include "Learning/Training/MCSDAParametersFile.h"
 #include "Rendering/ReplayRenderer.h"
 #include "Rendering/SearchOverlay.h"
@@ -35,15 +38,21 @@ namespace
     "per player, and each defender's average reward. The same seed gives the same match. Team 1 is\n"
     "the learner's (--learner), team 2 the opponent's (--opponent), as in collect, evaluate and train.\n"
     "With --matches N, plays N matches and prints one line per match and the totals (no --log, --video\n"
-    "or --search then). Ctrl-C or SIGTERM stops the match and writes nothing (exit code 130 or 143).\n";
+    "or --search then). With --policy and --opponent-policy the defender of team 1 / team 2 plays that\n"
+    "policy instead of its scenario's (the scenario must play MCSDADefenderCard, as MCSDA does).\n"
+    "Ctrl-C or SIGTERM stops the match and writes nothing (exit code 130 or 143).\n";
+
+  /** The policies of --policy and --opponent-policy, by team (none where not given). */
+  using TeamPolicies = std::array<std::optional<DefenderPolicy>, 2>;
 
   struct Options
   {
     MatchSetup setup;
+    std::array<std::string, 2> policyFiles; /**< --policy, --opponent-policy */
     std::string config, log, json, video;
     std::string camera = "broadcast";
     int width = 1280, height = 720;
-    bool search = false, quiet = false;
+    bool search = false, quiet = false, heldOut = false;
     int matches = 1, threads = 2;
   };
 
@@ -77,16 +86,23 @@ namespace
     return {{"scene", setup.scene}, {"scenarios", setup.scenarios}, {"matches", matches}};
   }
 
-  int playSeries(const Options& options)
+  /** Gives each team's defender its policy (playing the first step if there is one). */
+  void installPolicies(Match& match, const TeamPolicies& policies)
   {
-    std::vector<std::uint64_t> seeds;
-    for(int i = 0; i < options.matches; ++i)
-      seeds.push_back(options.setup.seed + static_cast<std::uint64_t>(i));
+    for(int team = 0; team < 2; ++team)
+      if(policies[team])
+        installDefenderPolicy(match, team, *policies[team]);
+  }
+
+  int playSeries(const Options& options, const TeamPolicies& policies)
+  {
+    const std::vector<std::uint64_t> seeds = CommonOptions::seriesSeeds(options.setup.seed, options.matches);
     const auto start = std::chrono::steady_clock::now();
     Progress progress(options.quiet);
-    const std::vector<MatchResult> results = MatchSeries::play(options.setup, seeds, options.threads, [&](const MatchResult& result, std::size_t done) {
-      progress.show(Figures::format("match %zu of %d done (seed %llu: %d : %d)", done, options.matches, static_cast<unsigned long long>(result.seed), result.score[0], result.score[1]));
-    });
+    const auto done = [&](const MatchResult& result, std::size_t finished) {
+      progress.show(Figures::format("match %zu of %d done (seed %llu: %d : %d)", finished, options.matches, static_cast<unsigned long long>(result.seed), result.score[0], result.score[1]));
+    };
+    const std::vector<MatchResult> results = MatchSeries::play(options.setup, seeds, options.threads, done, [&policies](Match& match) { installPolicies(match, policies); });
     progress.finish();
     Results out(options.json);
     out.text() << MatchSeries::table(options.setup, results) << "\n"
@@ -203,7 +219,7 @@ namespace
     out.write(json);
   }
 
-  int playOne(const Options& options, const std::vector<std::string>& arguments)
+  int playOne(const Options& options, const TeamPolicies& policies, const std::vector<std::string>& arguments)
   {
     const auto start = std::chrono::steady_clock::now();
     Match match(options.setup);
@@ -221,9 +237,17 @@ namespace
       std::cerr << "mcsda match: " << error.what() << "\n";
       return CommandLine::badInput;
     }
+    bool goesOn = true;
+    if(policies[0] || policies[1])
+    {
+      // The scenarios' policies decide in the first frame (before play); the given ones from then on.
+      goesOn = match.step();
+      outputs->afterStep(match);
+      installPolicies(match, policies);
+    }
     Progress progress(options.quiet);
     unsigned nextProgress = 0;
-    for(bool goesOn = true; goesOn && !interruption.requested();)
+    while(goesOn && !interruption.requested())
     {
       goesOn = match.step();
       outputs->afterStep(match);
@@ -247,9 +271,41 @@ namespace
     return CommandLine::done;
   }
 
+  /** The policies of --policy and --opponent-policy; false (and the message printed) if one cannot be read or would have no effect. */
+  bool readPolicies(const Options& options, TeamPolicies& policies)
+  {
+    const char* const names[2] = {"--policy", "--opponent-policy"};
+    for(int team = 0; team < 2; ++team)
+    {
+      if(options.policyFiles[team].empty())
+        continue;
+      if(!Scenarios::playsMCSDADefender(options.setup.configDirectory, options.setup.scenarios[team]))
+      {
+        std::cerr << "mcsda match: " << names[team] << ": team " << team + 1 << "'s scenario '" << options.setup.scenarios[team]
+                  << "' does not play MCSDADefenderCard (its gameplayCard.cfg), so its defender would not use the policy (the scenario MCSDA does)\n";
+        return false;
+      }
+      try
+      {
+        policies[team] = PolicyFile::read(options.policyFiles[team]);
+      }
+      catch(const std::runtime_error& error) // ConfigError or UnreadableFileError
+      {
+        std::cerr << "mcsda match: " << names[team] << ": " << error.what() << "\n";
+        return false;
+      }
+    }
+    return true;
+  }
+
   int run(Options options, const std::vector<std::string>& arguments)
   {
     if(!CommonOptions::completeMatchSetup("mcsda match", options.config, options.setup))
+      return CommandLine::badInput;
+    if(!CommonOptions::checkHeldOut("mcsda match", options.heldOut, options.setup.configDirectory, CommonOptions::seriesSeeds(options.setup.seed, options.matches)))
+      return CommandLine::badInput;
+    TeamPolicies policies;
+    if(!readPolicies(options, policies))
       return CommandLine::badInput;
     if(options.search && options.log.empty() && options.video.empty())
     {
@@ -261,7 +317,7 @@ namespace
       std::cerr << "mcsda match: --size: the video size must be even for H.264 (" << options.width << "x" << options.height << ")\n";
       return CommandLine::badInput;
     }
-    return CommandLine::runLoading("mcsda match", [&] { return options.matches > 1 ? playSeries(options) : playOne(options, arguments); });
+    return CommandLine::runLoading("mcsda match", [&] { return options.matches > 1 ? playSeries(options, policies) : playOne(options, policies, arguments); });
   }
 
   CommandLine::Run declare(CLI::App& app)
@@ -271,6 +327,8 @@ namespace
     CommonOptions::addScene(app, options->setup.scene);
     CommonOptions::addSeed(app, options->setup.seed);
     CommonOptions::addMatchSetup(app, options->setup);
+    app.add_option("--policy", options->policyFiles[0], "team 1's defender plays this policy (a file of mcsda train; its scenario must play MCSDADefenderCard)")->type_name("FILE");
+    app.add_option("--opponent-policy", options->policyFiles[1], "team 2's defender plays this policy")->type_name("FILE");
     CLI::Option* log = app.add_option("--log", options->log, "write the match log (a file as FILE.part, renamed when complete; a device or FIFO directly; Docs/MatchLog.md)")->type_name("FILE");
     CommonOptions::addJson(app, options->json);
     CLI::Option* video = app.add_option("--video", options->video, "render the match while it is played into an H.264 MP4 replay (as mcsda render does, one video frame per behaviour frame)")
@@ -283,6 +341,7 @@ namespace
     CommonOptions::addQuiet(app, options->quiet);
     CLI::Option* matches = CommonOptions::addMatches(app, options->matches);
     CommonOptions::addThreads(app, options->threads);
+    CommonOptions::addHeldOut(app, options->heldOut);
     matches->excludes(log)->excludes(video)->excludes(search);
     return [options](const std::vector<std::string>& arguments) { return run(*options, arguments); };
   }

@@ -4,6 +4,8 @@
 
 #include "Scenarios.h"
 #include "Results.h"
+#include "Platform/File.h"
+#include <sstream>
 #include <algorithm>
 #include <filesystem>
 
@@ -25,4 +27,18 @@ std::string Scenarios::unknown(const std::string& configDirectory, const std::ve
     if(std::find(there.begin(), there.end(), scenario) == there.end())
       return "no scenario '" + scenario + "' in " + configDirectory + "/Scenarios (there are: " + (there.empty() ? "none" : Figures::list(there)) + ")";
   return "";
+}
+
+bool Scenarios::playsMCSDADefender(const std::string& configDirectory, const std::string& scenario)
+{
+  const std::string own = configDirectory + "/Scenarios/" + scenario + "/BehaviorControl/gameplayCard.cfg";
+  std::string text;
+  if(!File::readText(File::exists(own) ? own : configDirectory + "/Scenarios/Default/BehaviorControl/gameplayCard.cfg", text))
+    return false;
+  std::istringstream lines(text);
+  std::string line;
+  while(std::getline(lines, line))
+    if(line.substr(0, line.find("//")).find("MCSDADefenderCard") != std::string::npos)
+      return true;
+  return false;
 }

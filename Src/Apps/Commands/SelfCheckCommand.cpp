@@ -2,11 +2,13 @@
  * @file Apps/Commands/SelfCheckCommand.cpp
  *
  * mcsda selfcheck: loads the configuration of one robot, builds its module graph and its cards,
- * plays a few frames in READY and PLAYING and prints what was built and what the behaviour did.
+ * plays a few frames in READY and PLAYING and prints what was built and what the behaviour did;
+ * checks that the seed registry's held-out seeds are disjoint from the used ones.
  */
 
 #include "CommandLine.h"
 #include "CommonOptions.h"
+#include "Learning/Evaluation/SeedRegistry.h"
 #include "Representations/BehaviorControl/ActivationGraph.h"
 #include "Representations/Communication/GameInfo.h"
 #include "Representations/Communication/RobotInfo.h"
@@ -30,8 +32,9 @@ namespace
     "Checks the framework on the shipped configuration: reads CONFIG/settings.cfg, builds the module\n"
     "graph of the configured scenario (threads.cfg on the search path), creates every card and skill,\n"
     "plays frames and prints the graph, the cards played and the motion requested (INITIAL, READY,\n"
-    "PLAYING without and with the ball in sight). Anything wrong in the configuration gives exit code 2\n"
-    "with file:line messages.\n";
+    "PLAYING without and with the ball in sight), and checks that the held-out seeds of the seed registry\n"
+    "CONFIG/Learning/seeds.cfg are disjoint from the used ones. Anything wrong in the configuration gives\n"
+    "exit code 2 with file:line messages.\n";
 
   /**
    * Plays frames in one game state and prints the cards played and the motion requested.
@@ -99,6 +102,12 @@ namespace
     if(field.xPosOpponentGroundLine <= 0.f || field.yPosLeftSideline <= 0.f)
       throw std::runtime_error("FieldDimensions were not provided");
     std::cout << "field: " << 2.f * field.xPosOpponentGroundLine << " mm x " << 2.f * field.yPosLeftSideline << " mm\n";
+    const std::string seedsFile = config + "/Learning/seeds.cfg";
+    const SeedRegistry seeds = SeedRegistry::read(seedsFile);
+    const std::string heldOutUsed = seeds.heldOutUsed();
+    if(!heldOutUsed.empty())
+      throw std::runtime_error(seedsFile + ": " + heldOutUsed);
+    std::cout << "seed registry: the held-out seeds " << seeds.heldOutRange() << " are disjoint from the used ones\n";
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "self-check passed (" << static_cast<int>(ms) << " ms)\n";
     return CommandLine::done;

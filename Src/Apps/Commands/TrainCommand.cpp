@@ -1,8 +1,9 @@
 /**
  * @file Apps/Commands/TrainCommand.cpp
  *
- * mcsda train: imitation of the demonstrations, then N iterations of MCSDA, with a checkpoint
- * after every iteration (resumed automatically) and policy files at chosen iterations.
+ * mcsda train: imitation of the demonstrations (or, with --init none, a policy that always
+ * stands), then N iterations of MCSDA, with a checkpoint after every iteration (resumed
+ * automatically) and policy files at chosen iterations.
  */
 
 #include "CommandLine.h"
@@ -34,6 +35,8 @@ namespace
     "action in each step by K rollouts of H steps, labels the step with the best action, aggregates and\n"
     "retrains. Parameters come from CONFIG/Learning/mcsda.cfg (or --parameters); the options override\n"
     "them. The imitation set is 'demonstrations' of the demonstrations (mcsda.cfg), drawn with the seed.\n"
+    "With --init none (the paper's non-initialised learner, Fig. 5) iteration 0 is a policy that always\n"
+    "stands and the dataset starts empty: no demonstrations are read.\n"
     "Ctrl-C or SIGTERM stops after the current iteration's checkpoint (exit code 130 or 143); run the same command again\n"
     "to resume.\n";
 
@@ -43,12 +46,13 @@ namespace
     std::vector<int> save = {0, 100, 200, 300, 400, 500};
     int logEvery = 1, iterations = -1, simulations = -1, horizon = -1, steps = -1, threads = 2;
     std::uint64_t seed = 1;
+    TrainingInit init = TrainingInit::imitation;
     bool fresh = false, quiet = false;
   };
 
-  std::string policyName(int iteration)
+  std::string policyName(int iteration, TrainingInit init)
   {
-    return iteration == 0 ? std::string("mcsdaImitation.cfg") : "mcsdaIteration" + std::to_string(iteration) + ".cfg";
+    return iteration == 0 && init == TrainingInit::imitation ? std::string("mcsdaImitation.cfg") : "mcsdaIteration" + std::to_string(iteration) + ".cfg";
   }
 
   /** The parameters of the file with the options' overrides; false (and the message printed) if they are bad. */
@@ -95,10 +99,17 @@ namespace
       std::cerr << error.what() << "\n";
       return false;
     }
+    const std::string otherInit = MCSDATrainer::initMismatch(checkpoint, options.init);
+    if(!otherInit.empty())
+    {
+      std::cerr << checkpointFile << ": " << otherInit << " (use --fresh to start again)\n";
+      return false;
+    }
     std::vector<DefenderSample> demonstrations;
     try
     {
-      demonstrations = DefenderDataset::read(options.demonstrations);
+      if(options.init == TrainingInit::imitation)
+        demonstrations = DefenderDataset::read(options.demonstrations);
     }
     catch(const std::runtime_error& error) // DatasetError or UnreadableFileError
     {
@@ -132,17 +143,22 @@ namespace
   {
     if(!options.fresh && File::exists(checkpointFile))
       return resume(trainer, options, parameters, checkpointFile);
-    const std::vector<DefenderSample> samples = DefenderDataset::read(options.demonstrations);
-    if(samples.empty())
+    if(options.init == TrainingInit::none)
+      trainer.start();
+    else
     {
-      std::cerr << options.demonstrations << ": no demonstrations to imitate\n";
-      return false;
+      const std::vector<DefenderSample> samples = DefenderDataset::read(options.demonstrations);
+      if(samples.empty())
+      {
+        std::cerr << options.demonstrations << ": no demonstrations to imitate\n";
+        return false;
+      }
+      trainer.start(samples);
     }
-    trainer.start(samples);
     // The policy before the checkpoint: a checkpointed iteration's policy is always saved.
     if(save.count(trainer.iteration()))
     {
-      written.push_back(options.policies + "/" + policyName(trainer.iteration()));
+      written.push_back(options.policies + "/" + policyName(trainer.iteration(), options.init));
       PolicyFile::write(written.back(), trainer.policy());
     }
     TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
@@ -166,7 +182,7 @@ namespace
     const std::vector<float>& values = trainer.checkpoint().meanValues;
     for(std::size_t i = 0; i < values.size(); ++i)
       iterations.push_back({{"iteration", i + 1}, {"meanValue", values[i]}});
-    out.write({{"iterations", trainer.iteration()}, {"iterationsThisRun", trainer.iteration() - first}, {"seed", options.seed}, {"samples", trainer.dataset().size()},
+    out.write({{"iterations", trainer.iteration()}, {"init", TrainingInits::name(options.init)}, {"iterationsThisRun", trainer.iteration() - first}, {"seed", options.seed}, {"samples", trainer.dataset().size()},
       {"policy", trainer.policy().name}, {"wallSeconds", seconds}, {"timings", {{"rollIn", timings.rollIn}, {"rollouts", timings.rollouts}, {"retraining", timings.retraining}}},
       {"written", written}, {"rollInLogs", logged}, {"perIteration", iterations}});
   }
@@ -199,7 +215,7 @@ namespace
       trainer.iterate();
     if(save.count(trainer.iteration()))
     {
-      written.push_back(options.policies + "/" + policyName(trainer.iteration()));
+      written.push_back(options.policies + "/" + policyName(trainer.iteration(), options.init));
       PolicyFile::write(written.back(), trainer.policy());
     }
     TrainerCheckpointFile::write(checkpointFile, trainer.checkpoint());
@@ -225,7 +241,7 @@ namespace
     std::unique_ptr<MCSDATrainer> created;
     try
     {
-      created = std::make_unique<MCSDATrainer>(model, configDirectory, parameters, options.seed, options.threads);
+      created = std::make_unique<MCSDATrainer>(model, configDirectory, parameters, options.seed, options.threads, options.init);
     }
     catch(const std::invalid_argument& error)
     {
@@ -281,12 +297,23 @@ namespace
   {
     auto options = std::make_shared<Options>();
     CommandLine::describe(app, description);
-    app.add_option("--demonstrations", options->demonstrations, "the demonstrations, from mcsda collect")->capture_default_str()->type_name("FILE");
+    app.add_option("--demonstrations", options->demonstrations, "the demonstrations, from mcsda collect (not read with --init none)")->capture_default_str()->type_name("FILE");
+    app.add_option_function<std::string>(
+         "--init", [options](const std::string& name) { TrainingInits::parse(name, options->init); },
+         "iteration 0: imitation (the policy learned from the demonstrations) or none (a policy that always stands, an empty dataset: the paper's non-initialised learner); "
+         "part of the checkpoint, a resume with the other is refused")
+      ->check(CommonOptions::accepts([](const std::string& name) {
+        TrainingInit init = TrainingInit::imitation;
+        return TrainingInits::parse(name, init);
+      },
+        "imitation or none"))
+      ->default_str("imitation")
+      ->type_name("INIT");
     app.add_option("--work", options->work, "checkpoint.dat after every iteration, and at the end dataset.dat and policy.cfg; an existing checkpoint is resumed")
       ->capture_default_str()
       ->type_name("DIR");
     app.add_flag("--fresh", options->fresh, "start again even if DIR has a checkpoint (it is replaced)");
-    app.add_option("--policies", options->policies, "where the policies of the --save iterations go (default the --work DIR; the committed ones are reproduced with --policies Config/Policies): mcsdaImitation.cfg (iteration 0) and mcsdaIteration<i>.cfg")
+    app.add_option("--policies", options->policies, "where the policies of the --save iterations go (default the --work DIR; the committed ones are reproduced with --policies Config/Policies): mcsdaImitation.cfg (iteration 0; mcsdaIteration0.cfg with --init none) and mcsdaIteration<i>.cfg")
       ->type_name("DIR");
     app.add_option("--save", options->save, "iterations to save, comma-separated")->delimiter(',')->check(CommonOptions::range(0))->capture_default_str()->type_name("LIST");
     app.add_option("--iterations", options->iterations, "N, the MCSDA iterations (default mcsda.cfg's); more than a finished training in DIR has done goes on with it")->check(CommonOptions::range(0, TrainerCheckpointFile::maxIterations))->type_name("N");

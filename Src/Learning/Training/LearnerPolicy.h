@@ -13,3 +13,6 @@
 
 /** Plays the first step if none was played yet, then gives robot `robot` the policy. */
 void installPolicy(Match& match, int robot, const DefenderPolicy& policy);
+
+/** Gives the defender (player match.defenderNumber) of team 0 or 1 the policy; throws std::runtime_error if the team has none. */
+void installDefenderPolicy(Match& match, int team, const DefenderPolicy& policy);

@@ -14,13 +14,15 @@
 #include <chrono>
 #include <stdexcept>
 
-MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads) : model(model), parameters(parameters), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
+MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads, TrainingInit init) : model(model), parameters(parameters), initialisation(init), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
 {
   state.seed = seed;
 }
 
 std::string MCSDATrainer::description(const std::vector<DefenderSample>& demonstrations) const
 {
+  if(initialisation == TrainingInit::none)
+    return TrainingDescription::describeUninitialised(parameters, evaluator.backendParameters());
   // The CRC-32 that their dataset file ends with (that of the whole file, CRC included, is the same for every file).
   const std::string bytes = DefenderDataset::encode(demonstrations);
   return TrainingDescription::describe(parameters, evaluator.backendParameters(), Crc32::compute(bytes.data(), bytes.size() - 4));
@@ -59,14 +61,35 @@ std::vector<DefenderSample> MCSDATrainer::imitationSet(const std::vector<Defende
   return chosen;
 }
 
+DefenderPolicy MCSDATrainer::standingPolicy()
+{
+  DefenderPolicyNode leaf;
+  leaf.action = DefenderAction::stand;
+  DefenderPolicyTree tree;
+  tree.nodes.push_back(leaf);
+  DefenderPolicy policy;
+  policy.trees.push_back(tree);
+  policy.name = "no initialisation: always stand";
+  policy.iteration = 0;
+  return policy;
+}
+
 void MCSDATrainer::start(const std::vector<DefenderSample>& demonstrations)
 {
-  if(demonstrations.empty())
+  if(initialisation == TrainingInit::none && !demonstrations.empty())
+    throw std::invalid_argument("a training without initialisation imitates no demonstrations");
+  if(initialisation == TrainingInit::imitation && demonstrations.empty())
     throw std::invalid_argument("no demonstrations to imitate");
   state.description = description(demonstrations);
   state.fingerprint = TrainingDescription::fingerprint(state.description, state.seed);
   state.iteration = 0;
   state.meanValues.clear();
+  if(initialisation == TrainingInit::none)
+  {
+    state.dataset.clear();
+    state.policy = standingPolicy();
+    return;
+  }
   state.dataset = imitationSet(demonstrations, parameters.demonstrations, state.seed);
   for(DefenderSample& sample : state.dataset)
   {
@@ -76,8 +99,19 @@ void MCSDATrainer::start(const std::vector<DefenderSample>& demonstrations)
   retrain();
 }
 
+std::string MCSDATrainer::initMismatch(const TrainerCheckpoint& checkpoint, TrainingInit init)
+{
+  const TrainingInit made = TrainingDescription::init(checkpoint.description);
+  if(made == init)
+    return "";
+  return "the checkpoint is of a training with --init " + TrainingInits::name(made) + ", not --init " + TrainingInits::name(init) + " (give --init " + TrainingInits::name(made) + " to go on with it)";
+}
+
 void MCSDATrainer::resume(const TrainerCheckpoint& checkpoint, const std::vector<DefenderSample>& demonstrations, const std::string& demonstrationsName)
 {
+  const std::string otherInit = initMismatch(checkpoint, initialisation);
+  if(!otherInit.empty())
+    throw std::runtime_error(otherInit);
   const std::string now = description(demonstrations);
   std::string differences;
   const auto add = [&differences](const std::string& what, const std::string& before, const std::string& after) {
@@ -147,5 +181,6 @@ void MCSDATrainer::retrain()
 {
   state.policy = learnDefenderPolicy(state.dataset, learner);
   state.policy.iteration = state.iteration;
-  state.policy.name = (state.iteration == 0 ? std::string("imitation of ") : "mcsda iteration " + std::to_string(state.iteration) + ": ") + state.policy.name;
+  const std::string uninitialised = initialisation == TrainingInit::none ? " without initialisation" : "";
+  state.policy.name = (state.iteration == 0 ? std::string("imitation of ") : "mcsda iteration " + std::to_string(state.iteration) + uninitialised + ": ") + state.policy.name;
 }

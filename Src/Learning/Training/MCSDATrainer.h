@@ -6,6 +6,8 @@
  * iteration i rolls in with the current policy (RollIn: T states), evaluates every feasible
  * action in each state by K rollouts of horizon H (RolloutEvaluator), labels each state with the
  * best action, aggregates the labels into the dataset and retrains the policy on all of it.
+ * Without initialisation (TrainingInit::none) iteration 0 is a policy that always stands and the
+ * dataset starts empty; the iterations are the same.
  * Deterministic: every random number derives from (seed, iteration), so the state after an
  * iteration is its checkpoint, and a resumed training continues exactly as an uninterrupted one.
  */
@@ -17,24 +19,40 @@
 #include "RollIn.h"
 #include "RolloutEvaluator.h"
 #include "TrainerCheckpoint.h"
+#include "TrainingInit.h"
 #include <future>
 #include <memory>
 
 class MCSDATrainer
 {
 public:
-  /** @param threads Rollouts run on this many threads (the result does not depend on it). */
-  MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads);
-
-  /** Iteration 0: the imitation policy learned from the demonstrations. Throws std::invalid_argument for none. */
-  void start(const std::vector<DefenderSample>& demonstrations);
+  /**
+   * @param threads Rollouts run on this many threads (the result does not depend on it).
+   * @param init What iteration 0 is.
+   */
+  MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads,
+    TrainingInit init = TrainingInit::imitation);
 
   /**
-   * Goes on from a checkpoint made from these demonstrations (named so in errors). Throws
-   * std::runtime_error naming each value (TrainingDescription) that differs, and the seed. The
+   * Iteration 0: the imitation policy learned from the demonstrations, or without initialisation
+   * the standing policy and an empty dataset. Throws std::invalid_argument for no demonstrations
+   * to imitate, or for demonstrations given to a non-initialised training.
+   */
+  void start(const std::vector<DefenderSample>& demonstrations = {});
+
+  /**
+   * Goes on from a checkpoint made from these demonstrations (named so in errors; none without
+   * initialisation). Throws std::runtime_error for a checkpoint of the other initialisation
+   * (initMismatch), else naming each value (TrainingDescription) that differs, and the seed. The
    * iteration count may differ: a finished training goes on to more iterations.
    */
   void resume(const TrainerCheckpoint& checkpoint, const std::vector<DefenderSample>& demonstrations, const std::string& demonstrationsName);
+
+  /** "" if the checkpoint is of a training with this initialisation, else a message naming both. */
+  static std::string initMismatch(const TrainerCheckpoint& checkpoint, TrainingInit init);
+
+  /** Iteration 0 without initialisation: a single leaf, stand (what a robot without a learned behaviour does). */
+  static DefenderPolicy standingPolicy();
 
   /** Where an iteration's roll-in is recorded: a match log with the Monte Carlo search of every labelled state. */
   struct RollInLog
@@ -72,7 +90,9 @@ public:
   /** The imitation set D_e: count of the demonstrations drawn with the seed, in file order (all if count <= 0 or there are not more). */
   static std::vector<DefenderSample> imitationSet(const std::vector<DefenderSample>& demonstrations, int count, std::uint64_t seed);
 
-  /** What a training from these demonstrations depends on (TrainingDescription::describe). */
+  TrainingInit init() const { return initialisation; }
+
+  /** What a training from these demonstrations (ignored without initialisation) depends on (TrainingDescription). */
   std::string description(const std::vector<DefenderSample>& demonstrations) const;
 
   /** The classifier settings of the parameters. Throws std::invalid_argument for a classifier that is not exportable. */
@@ -83,6 +103,7 @@ private:
 
   const SimModel& model;
   MCSDAParameters parameters;
+  TrainingInit initialisation;
   PolicyLearnerSettings learner;
   RollIn rollIn;
   RolloutEvaluator evaluator;

@@ -15,6 +15,12 @@ const char* const TrainingDescription::demonstrationsChecksum = "demonstrationsC
 
 namespace
 {
+  /** The name of the initialisation's value (only in a non-initialised training's description). */
+  const std::string initName = "init";
+}
+
+namespace
+{
   /** Appends the literals of a parsed .cfg value as lines "prefix = literal" (records: prefix.name, arrays: prefix[i]). */
   void flatten(const SimpleMap::Value& value, const std::string& prefix, std::string& lines)
   {
@@ -51,24 +57,47 @@ namespace
   }
 }
 
+namespace
+{
+  /** The lines every training has: mcsda.cfg's (without the iteration count), the defender's and the back-end's. */
+  std::string describeParameters(const MCSDAParameters& parameters, const std::string& backendParameters)
+  {
+    MCSDAParameters withoutIterations = parameters;
+    withoutIterations.iterations = 0;
+    OutMapString text, motion;
+    text << withoutIterations;
+    motion << parameters.motion;
+    std::string lines;
+    for(const auto& [name, value] : values(flattened(text.text(), "mcsda.cfg", "")))
+      if(name != "iterations")
+        lines += name + " = " + value + "\n";
+    lines += "decisionPeriod = " + std::to_string(parameters.decisionPeriod) + "\n";
+    lines += flattened(motion.text(), "motion", "motion");
+    lines += flattened(backendParameters, parameters.backend + ".cfg", parameters.backend);
+    return lines;
+  }
+}
+
 std::string TrainingDescription::describe(const MCSDAParameters& parameters, const std::string& backendParameters, std::uint32_t demonstrations)
 {
-  MCSDAParameters withoutIterations = parameters;
-  withoutIterations.iterations = 0;
-  OutMapString text, motion;
-  text << withoutIterations;
-  motion << parameters.motion;
-  std::string lines;
-  for(const auto& [name, value] : values(flattened(text.text(), "mcsda.cfg", "")))
-    if(name != "iterations")
-      lines += name + " = " + value + "\n";
-  lines += "decisionPeriod = " + std::to_string(parameters.decisionPeriod) + "\n";
-  lines += flattened(motion.text(), "motion", "motion");
-  lines += flattened(backendParameters, parameters.backend + ".cfg", parameters.backend);
   char checksum[16];
   std::snprintf(checksum, sizeof(checksum), "%08x", static_cast<unsigned>(demonstrations));
-  lines += std::string(demonstrationsChecksum) + " = " + checksum + "\n";
-  return lines;
+  return describeParameters(parameters, backendParameters) + demonstrationsChecksum + " = " + checksum + "\n";
+}
+
+std::string TrainingDescription::describeUninitialised(const MCSDAParameters& parameters, const std::string& backendParameters)
+{
+  return describeParameters(parameters, backendParameters) + initName + " = " + TrainingInits::name(TrainingInit::none) + "\n";
+}
+
+TrainingInit TrainingDescription::init(const std::string& description)
+{
+  TrainingInit init = TrainingInit::imitation;
+  const std::map<std::string, std::string> all = values(description);
+  const auto found = all.find(initName);
+  if(found != all.end())
+    TrainingInits::parse(found->second, init);
+  return init;
 }
 
 std::uint64_t TrainingDescription::fingerprint(const std::string& description, std::uint64_t seed)

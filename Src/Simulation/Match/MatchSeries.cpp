@@ -13,10 +13,12 @@
 #include <sstream>
 #include <thread>
 
-MatchResult MatchSeries::play(const MatchSetup& setup)
+MatchResult MatchSeries::play(const MatchSetup& setup, const Prepare& prepare)
 {
   const auto start = std::chrono::steady_clock::now();
   Match match(setup);
+  if(prepare)
+    prepare(match);
   MatchResult result;
   result.seed = setup.seed;
   const SimModel& model = match.model();
@@ -66,7 +68,8 @@ void MatchSeries::runInParallel(std::size_t count, int threads, const std::funct
     std::rethrow_exception(failure);
 }
 
-std::vector<MatchResult> MatchSeries::play(const MatchSetup& setup, const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(const MatchResult&, std::size_t)>& done)
+std::vector<MatchResult> MatchSeries::play(const MatchSetup& setup, const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(const MatchResult&, std::size_t)>& done,
+  const Prepare& prepare)
 {
   std::vector<MatchResult> results(seeds.size());
   std::size_t finished = 0;
@@ -74,7 +77,7 @@ std::vector<MatchResult> MatchSeries::play(const MatchSetup& setup, const std::v
   runInParallel(seeds.size(), threads, [&](std::size_t i) {
     MatchSetup one = setup;
     one.seed = seeds[i];
-    results[i] = play(one);
+    results[i] = play(one, prepare);
     std::lock_guard<std::mutex> lock(mutex);
     ++finished;
     if(done)

@@ -27,6 +27,9 @@ struct MatchResult
 
 namespace MatchSeries
 {
+  /** Called with each match before it is played (e.g. to give a robot a policy); may play steps. */
+  using Prepare = std::function<void(Match&)>;
+
   /**
    * Calls job(0) ... job(count - 1) on `threads` threads (the caller's among them), each index
    * once. The first exception a job throws stops the others from starting and is rethrown.
@@ -36,11 +39,13 @@ namespace MatchSeries
   /**
    * Plays one match per seed (setup.seed is replaced), on `threads` threads.
    * @param done Called (under a lock) after each match with the number done so far.
+   * @param prepare Called (on the match's thread) with each match before it is played.
    */
-  std::vector<MatchResult> play(const MatchSetup& setup, const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(const MatchResult&, std::size_t)>& done = {});
+  std::vector<MatchResult> play(const MatchSetup& setup, const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(const MatchResult&, std::size_t)>& done = {},
+    const Prepare& prepare = {});
 
-  /** One match, played to the end, as a result. */
-  MatchResult play(const MatchSetup& setup);
+  /** One match, prepared and played to the end, as a result. */
+  MatchResult play(const MatchSetup& setup, const Prepare& prepare = {});
 
   /** The per-match lines and the totals per team and player. */
   std::string table(const MatchSetup& setup, const std::vector<MatchResult>& results);

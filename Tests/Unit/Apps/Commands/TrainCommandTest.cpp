@@ -4,17 +4,21 @@
  * mcsda train's checkpoints as the command uses them: "wrote" names only the files this run
  * wrote; a finished training goes on to more iterations; a checkpoint of more iterations than
  * asked for, a missing or another demonstrations file are refused by name; the policies go into
- * the work folder by default, never into the configuration's Policies/.
+ * the work folder by default, never into the configuration's Policies/. With --init none no
+ * demonstrations are read, iteration 0 is the standing policy, the JSON names the init and has
+ * every iteration's mean value (resumed ones too); a resume with the other --init is refused.
  */
 
 #include "Unit/TemporaryFolder.h"
 #include "Unit/CommandTestSupport.h"
 #include "Unit/Learning/SyntheticSamples.h"
 #include "Learning/Dataset/DefenderDataset.h"
+#include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/TrainerCheckpoint.h"
 #include "Platform/File.h"
 #include "Tools/Messages.h"
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <filesystem>
 
 namespace
@@ -107,4 +111,48 @@ TEST(TrainCommandTest, ThePoliciesGoIntoTheWorkFolderByDefault)
     << err;
   EXPECT_TRUE(File::exists(folder.path("work/mcsdaImitation.cfg")));
   EXPECT_FALSE(File::exists(copy + "/Policies/mcsdaImitation.cfg")) << "the configuration's policies are not replaced";
+}
+
+TEST(TrainCommandTest, WithoutInitialisationNoDemonstrationsAreReadAndEveryIterationIsInTheJson)
+{
+  const TemporaryFolder folder;
+  const std::string missing = folder.path("missing.dat"), work = folder.path("work");
+  std::string out, err;
+  ASSERT_EQ(train(folder, missing, 2, "0,2", out, err, {"--init", "none", "--json", "-"}), 0) << err;
+  nlohmann::json json = nlohmann::json::parse(out);
+  EXPECT_EQ(json["init"], "none");
+  EXPECT_EQ(json["samples"], 4) << "2 iterations of 2 labels, no demonstrations";
+  ASSERT_EQ(json["perIteration"].size(), 2u);
+  EXPECT_EQ(json["written"], nlohmann::json({work + "/policy.cfg", work + "/dataset.dat", work + "/mcsdaIteration0.cfg", work + "/mcsdaIteration2.cfg"}));
+  const DefenderPolicy stand = PolicyFile::read(work + "/mcsdaIteration0.cfg");
+  ASSERT_EQ(stand.trees.size(), 1u);
+  ASSERT_EQ(stand.trees[0].nodes.size(), 1u);
+  EXPECT_EQ(stand.trees[0].nodes[0].action, DefenderAction::stand);
+
+  ASSERT_EQ(train(folder, missing, 3, "0", out, err, {"--init", "none", "--json", "-"}), 0) << err;
+  json = nlohmann::json::parse(out);
+  EXPECT_EQ(json["iterationsThisRun"], 1);
+  ASSERT_EQ(json["perIteration"].size(), 3u) << "the resumed iterations too";
+  for(int i = 0; i < 3; ++i)
+    EXPECT_EQ(json["perIteration"][i]["iteration"], i + 1);
+}
+
+TEST(TrainCommandTest, AResumeWithTheOtherInitIsRefusedNamingIt)
+{
+  const TemporaryFolder folder;
+  const std::string checkpointFile = folder.path("work/checkpoint.dat");
+  std::string out, err;
+  ASSERT_EQ(train(folder, folder.path("missing.dat"), 1, "0", out, err, {"--init", "none"}), 0) << err;
+  EXPECT_EQ(train(folder, folder.path("missing.dat"), 2, "0", out, err), CommandLine::badInput);
+  EXPECT_NE(err.find(checkpointFile + ": the checkpoint is of a training with --init none, not --init imitation (give --init none to go on with it) (use --fresh to start again)"),
+    std::string::npos)
+    << "before the demonstrations are looked for: " << err;
+
+  const TemporaryFolder other;
+  ASSERT_EQ(train(other, writeSamples(other, "demos.dat", 7), 1, "0", out, err, {"--json", "-"}), 0) << err;
+  EXPECT_EQ(nlohmann::json::parse(out)["init"], "imitation");
+  EXPECT_EQ(train(other, other.path("demos.dat"), 2, "0", out, err, {"--init", "none"}), CommandLine::badInput);
+  EXPECT_NE(err.find("with --init imitation, not --init none"), std::string::npos) << err;
+  EXPECT_EQ(train(other, other.path("demos.dat"), 2, "0", out, err, {"--init", "random"}), CommandLine::badInput);
+  EXPECT_NE(err.find("random is not imitation or none"), std::string::npos) << err;
 }
