@@ -156,6 +156,8 @@ set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_E
 mcsda_script_test(App.TrainKilledAndResumedEqualsUninterrupted trainKillResume.sh TrainKillResume "train kill and resume: all checks passed")
 mcsda_script_test(App.RenderReplayDecodesAndRejectsBadInput renderReplay.sh RenderReplay "render replay: all checks passed")
 mcsda_script_test(App.ReplayPlaysInABrowser browserPlayback.sh BrowserPlayback "browser playback: all checks passed")
+# mcsda report's page in headless Chromium: every image loads, the video plays, no console error.
+mcsda_script_test(App.ReportOpensInABrowser reportInBrowser.sh ReportInBrowser "report in browser: all checks passed")
 mcsda_script_test(App.TrainLogsRollInsWhoseSearchesRender renderSearches.sh RenderSearches "render searches: all checks passed")
 add_test(NAME App.TrainRejectsMalformedParameters
   COMMAND mcsda train --parameters ${CMAKE_CURRENT_SOURCE_DIR}/Data/Training/badParameters.cfg --work ${CMAKE_CURRENT_BINARY_DIR}/TrainBadParameters)

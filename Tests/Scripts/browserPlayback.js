@@ -1,12 +1,11 @@
 // Plays an MP4 in a real browser's video element: headless Chromium driven over the DevTools
-// protocol (--remote-debugging-pipe, no packages needed). Loads PAGE (a page with <video id="v">
-// whose src is the video), plays the video to its end in real time, then seeks to each TIME and
-// takes the frame's mean colour from a canvas. Prints one JSON object:
+// protocol (chromiumPipe.js). Loads PAGE (a page with <video id="v"> whose src is the video),
+// plays the video to its end in real time, then seeks to each TIME and takes the frame's mean
+// colour from a canvas. Prints one JSON object:
 // {canPlayType, duration, width, height, played, frames, dropped, means: [[r, g, b], ...]},
 // or {error} (exit code 1).
 // Usage: node browserPlayback.js CHROMIUM PAGE TIME...
 'use strict';
-const { spawn } = require('child_process');
 const path = require('path');
 
 const [chromium, page, ...times] = process.argv.slice(2);
@@ -15,35 +14,7 @@ if(!chromium || !page || times.length === 0) {
   process.exit(2);
 }
 
-const browser = spawn(chromium, ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--remote-debugging-pipe', '--autoplay-policy=no-user-gesture-required',
-  '--allow-file-access-from-files', '--mute-audio', 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe'] });
-let stderr = '';
-browser.stdio[2].on('data', (chunk) => { stderr += chunk; });
-const toBrowser = browser.stdio[3], fromBrowser = browser.stdio[4];
-
-// The protocol: JSON messages ended by NUL bytes, answers matched by id.
-let nextId = 0, received = '';
-const waiting = new Map();
-fromBrowser.on('data', (chunk) => {
-  received += chunk;
-  for(let end = received.indexOf('\0'); end >= 0; end = received.indexOf('\0')) {
-    const message = JSON.parse(received.slice(0, end));
-    received = received.slice(end + 1);
-    if(message.id !== undefined && waiting.has(message.id)) {
-      waiting.get(message.id)(message);
-      waiting.delete(message.id);
-    }
-  }
-});
-function send(method, params = {}, sessionId = undefined) {
-  return new Promise((resolve, reject) => {
-    const message = { id: ++nextId, method, params };
-    if(sessionId)
-      message.sessionId = sessionId;
-    waiting.set(message.id, (answer) => (answer.error ? reject(new Error(method + ': ' + answer.error.message)) : resolve(answer.result)));
-    toBrowser.write(JSON.stringify(message) + '\0');
-  });
-}
+const { send, stderr, browser } = require('./chromiumPipe').start(chromium);
 
 // Runs in the page: everything the check needs, with a time limit on each wait.
 function inPage(times) {
@@ -121,7 +92,7 @@ main().then((json) => {
   browser.kill();
   process.exit(0);
 }, (error) => {
-  console.log(JSON.stringify({ error: error.message, browser: stderr.split('\n').filter((line) => /ERROR|FATAL/.test(line)).slice(-3) }));
+  console.log(JSON.stringify({ error: error.message, browser: stderr().split('\n').filter((line) => /ERROR|FATAL/.test(line)).slice(-3) }));
   clearTimeout(limit);
   browser.kill();
   process.exit(1);

@@ -1,0 +1,77 @@
+/**
+ * @file ReportStages.h
+ *
+ * A small synthetic pipeline folder for the tests of mcsda report: the stage outputs in the shapes
+ * the pipeline's stages write (Docs/Report.md), with hand-chosen numbers.
+ */
+
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace ReportStages
+{
+  using Json = nlohmann::json;
+
+  inline Json interval(double mean, double spread) { return {{"mean", mean}, {"low", mean - spread}, {"high", mean + spread}, {"clipped", false}, {"count", 4}}; }
+
+  inline Json side(double reward, const std::vector<double>& trace)
+  {
+    Json json = {{"reward", reward}, {"interceptions", 3}, {"teamInterceptions", 5}, {"goals", 1}, {"shots", 2}, {"possession", 0.5}};
+    if(!trace.empty())
+      json["trace"] = trace;
+    return json;
+  }
+
+  /** One configuration of a head-to-head stage for the policy of that iteration; traces for the perMatch sides if given. */
+  inline Json configuration(const std::string& policy, int iteration, const std::vector<std::vector<double>>& traces = {})
+  {
+    Json perMatch = Json::array();
+    for(std::size_t m = 0; m < std::max<std::size_t>(2, traces.size() / 2); ++m)
+      perMatch.push_back({{"seed", 5001}, {"learnerTeam", m % 2}, {"learner", side(0.9, traces.empty() ? std::vector<double>() : traces[2 * m])},
+        {"baseline", side(0.8, traces.empty() ? std::vector<double>() : traces[2 * m + 1])}});
+    return {{"policy", policy}, {"pairs", 1}, {"matches", 2},
+      {"reward", {{"learner", interval(0.8 + iteration / 10000., 0.02)}, {"baseline", interval(0.75, 0.02)}, {"difference", {{"mean", 0.05}, {"low", nullptr}, {"high", nullptr}, {"clipped", false}, {"count", 1}}}}},
+      {"interceptions", {{"learner", interval(20, 2)}, {"baseline", interval(9, 2)}, {"difference", interval(11, 3)}, {"learnerSum", 40}, {"baselineSum", 18}, {"ratio", {{"value", 40. / 18.}, {"low", 1.5}, {"high", 3.25}, {"method", "bootstrap"}}}}},
+      {"teamInterceptions", {{"learner", interval(30, 3)}, {"baseline", interval(28, 3)}}},
+      {"goals", {{"learnerSum", 3}, {"baselineSum", 2}, {"learner", interval(1.5, 1)}, {"baseline", interval(1, 1)}, {"difference", interval(0.5, 1.25)}, {"wins", 1}, {"draws", 1}, {"losses", 0}}},
+      {"shots", {{"learner", interval(4, 1)}, {"baseline", interval(3, 1)}}}, {"possession", {{"learner", interval(0.55, 0.1)}, {"baseline", interval(0.45, 0.1)}}},
+      {"perMatch", perMatch}};
+  }
+
+  inline Json headToHead(const Json& configurations)
+  {
+    return {{"mode", "headToHead"}, {"seeds", {5001}}, {"matchesPerPolicy", 2}, {"scenarios", {{"learner", "MCSDA"}, {"baseline", "MCSDA"}}}, {"baseline", "Config/Policies/mcsdaImitation.cfg"},
+      {"intervals", "Student t"}, {"configurations", configurations}, {"wallSeconds", 1.5}};
+  }
+
+  inline Json train(int iterations)
+  {
+    Json perIteration = Json::array();
+    for(int i = 1; i <= iterations; ++i)
+      perIteration.push_back({{"iteration", i}, {"meanValue", 0.5 + 0.01 * i}});
+    return {{"iterations", iterations}, {"iterationsThisRun", iterations}, {"seed", 1}, {"samples", 100}, {"policy", "p.cfg"}, {"wallSeconds", 2.5}, {"timings", Json::object()},
+      {"written", Json::array()}, {"rollInLogs", 0}, {"perIteration", perIteration}};
+  }
+
+  inline void write(const std::filesystem::path& file, const Json& json)
+  {
+    std::filesystem::create_directories(file.parent_path());
+    std::ofstream(file) << json.dump(2);
+  }
+
+  /**
+   * Writes the required stages (collect, train with 3 iterations, headToHead of iterations 100 and 200)
+   * and the initialisation stage (two matches, traces of 3 and 2 seconds) into DIR/stages.
+   */
+  inline void writeFolder(const std::filesystem::path& directory)
+  {
+    write(directory / "stages/collect.json", {{"demonstrations", 50}, {"matches", 2}, {"accuracy", 0.9}});
+    write(directory / "stages/train.json", train(3));
+    write(directory / "stages/headToHead.json", headToHead({configuration("out/mcsdaIteration200.cfg", 200), configuration("out/mcsdaIteration100.cfg", 100)}));
+    write(directory / "stages/initialisation.json", headToHead({configuration("init/mcsdaIteration300.cfg", 300, {{1, 2, 3}, {0, 0, 0}, {3, 4}, {1, 1}})}));
+  }
+}
