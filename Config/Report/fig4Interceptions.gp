@@ -18,6 +18,7 @@ do for [format in "png svg"] {
   plot "../data/fig4Interceptions.csv" using ($1-16):2 with boxes lc rgb "#1f77b4" title "learner", \
        "" using ($1+16):3 with boxes lc rgb "#ff7f0e" title "non-learner"
   set ylabel "ratio learner / non-learner (95 % CI)"
+  set key bottom right
   plot "../data/fig4Interceptions.csv" using 1:10:11:12 with yerrorlines lw 2 pt 7 lc rgb "#1f77b4" title "ratio", \
        2 with lines dt 2 lc rgb "#555555" title "twice (the paper's claim)"
   unset multiplot

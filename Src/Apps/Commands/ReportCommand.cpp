@@ -44,6 +44,9 @@ namespace
     std::filesystem::create_directories(directory / "data");
     for(const auto& [name, table] : tables.items())
       File::writeAtomically((directory / "data" / (name + ".csv")).string(), ReportCsv::write(table));
+    for(const char* name : ReportData::tableNames)
+      if(!tables.contains(name))
+        std::filesystem::remove(directory / "data" / (std::string(name) + ".csv"));
     const std::vector<std::string> figures = ReportFigures::draw(options.directory, configDirectory, tables, options.gnuplot);
     const nlohmann::json results = ReportResults::build(input, tables, figures);
     File::writeAtomically((directory / "results.json").string(), results.dump(2) + "\n");

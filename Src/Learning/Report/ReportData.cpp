@@ -146,6 +146,9 @@ namespace
   }
 }
 
+const char* const ReportData::tableNames[10] = {"fig3Reward", "fig4Interceptions", "table1Scores", "headToHead", "fig5Initialisation", "fig5Summary", "learningCurves",
+  "learningCurveEvaluations", "expert", "otherOpponent"};
+
 std::vector<double> ReportData::meanPerSecond(const std::vector<std::vector<double>>& traces)
 {
   std::vector<double> sums, counts;

@@ -17,6 +17,9 @@ namespace ReportData
   /** The window of Fig. 5's centred moving average, in seconds of playing time. */
   constexpr int movingAverageSeconds = 30;
 
+  /** The names of all tables there can be (so that a later report removes the CSV of one it has no data for). */
+  extern const char* const tableNames[10];
+
   /**
    * The tables by name (fig3Reward, fig4Interceptions, table1Scores, headToHead; fig5Initialisation and
    * fig5Summary with the initialisation stage; learningCurves; learningCurveEvaluations with both curve

@@ -104,7 +104,11 @@ std::vector<std::string> ReportFigures::draw(const std::string& directory, const
     for(const char* table : figure.tables)
       complete = complete && tables.contains(table) && !tables.at(table).at("rows").empty();
     if(!complete)
+    {
+      for(const char* extension : {".png", ".svg", ".gp"})
+        std::filesystem::remove(figures / (std::string(figure.name) + extension));
       continue;
+    }
     const std::string templateFile = configDirectory + "/Report/" + figure.name + ".gp";
     std::string templateText;
     if(!File::readText(templateFile, templateText))

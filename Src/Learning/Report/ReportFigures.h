@@ -36,7 +36,7 @@ namespace ReportFigures
 
   /**
    * Draws the figures whose tables exist into DIR/figures/ with the program `gnuplot` (a name
-   * looked up on PATH, or a path); returns their names. The CSVs must be in DIR/data/ already.
+   * looked up on PATH, or a path) and removes the files of the others (from an earlier report); returns their names. The CSVs must be in DIR/data/ already.
    * Throws Error, or ReportInputError for a missing template.
    */
   std::vector<std::string> draw(const std::string& directory, const std::string& configDirectory, const nlohmann::json& tables, const std::string& gnuplot);

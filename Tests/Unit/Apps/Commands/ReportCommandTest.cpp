@@ -133,3 +133,18 @@ TEST(ReportCommand, MissingGnuplotIsAClearError)
   EXPECT_EQ(runCommand("report", {folder.root().string(), "--config", config, "--gnuplot", folder.path("noSuchGnuplot")}, out, err), 1);
   EXPECT_EQ(err, "mcsda report: cannot run " + folder.path("noSuchGnuplot") + " (Debian's gnuplot-nox draws the figures): No such file or directory\n");
 }
+
+TEST(ReportCommand, ALaterReportWithoutAStageRemovesItsFigureAndData)
+{
+  TemporaryFolder folder;
+  ReportStages::writeFolder(folder.root());
+  std::string out, err;
+  ASSERT_EQ(runCommand("report", {folder.root().string(), "--config", config}, out, err), 0) << err;
+  ASSERT_TRUE(std::filesystem::exists(folder / "figures/fig5Initialisation.png"));
+  std::filesystem::remove(folder / "stages/initialisation.json");
+  ASSERT_EQ(runCommand("report", {folder.root().string(), "--config", config}, out, err), 0) << err;
+  for(const char* file : {"figures/fig5Initialisation.png", "figures/fig5Initialisation.svg", "figures/fig5Initialisation.gp", "data/fig5Initialisation.csv", "data/fig5Summary.csv"})
+    EXPECT_FALSE(std::filesystem::exists(folder / file)) << file;
+  EXPECT_TRUE(std::filesystem::exists(folder / "figures/fig3Reward.png"));
+  EXPECT_NE(contentOf(folder / "index.html").find("Fig. 5: summary over the matches: not run."), std::string::npos);
+}
