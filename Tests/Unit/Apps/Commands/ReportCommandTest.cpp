@@ -112,7 +112,9 @@ TEST(ReportCommand, MalformedJsonNamesTheFileAndTheByte)
   std::ofstream(folder / "stages/headToHead.json") << "{\"mode\": \"headToHead\",, }";
   std::string out, err;
   EXPECT_EQ(runCommand("report", {folder.root().string(), "--config", config}, out, err), 2);
-  EXPECT_EQ(err.rfind("mcsda report: " + folder.path("stages/headToHead.json") + ": byte 24: malformed JSON: parse error at line 1, column 24", 0), 0u) << err;
+  // nlohmann's byte: the characters read up to the offending one, this included (the second comma is the 23rd).
+  EXPECT_EQ(err, "mcsda report: " + folder.path("stages/headToHead.json") +
+      ": byte 23: malformed JSON: parse error at line 1, column 23: syntax error while parsing object key - unexpected ','; expected string literal\n");
 }
 
 TEST(ReportCommand, MalformedOptionalStageIsAnErrorToo)
@@ -122,7 +124,7 @@ TEST(ReportCommand, MalformedOptionalStageIsAnErrorToo)
   std::ofstream(folder / "stages/expert.json") << "[1, 2";
   std::string out, err;
   EXPECT_EQ(runCommand("report", {folder.root().string(), "--config", config}, out, err), 2);
-  EXPECT_NE(err.find(folder.path("stages/expert.json") + ": byte 5: malformed JSON"), std::string::npos) << err;
+  EXPECT_NE(err.find(folder.path("stages/expert.json") + ": byte 6: malformed JSON"), std::string::npos) << err;
 }
 
 TEST(ReportCommand, MissingGnuplotIsAClearError)

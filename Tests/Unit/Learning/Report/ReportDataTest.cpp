@@ -71,7 +71,7 @@ TEST(ReportData, APolicyWithoutIterationNamesTheFile)
 {
   TemporaryFolder folder;
   ReportStages::writeFolder(folder.root());
-  ReportStages::write(folder.root() / "stages/headToHead.json", ReportStages::headToHead({ReportStages::configuration("out/other.cfg", 100)}));
+  ReportStages::write(folder.root() / "stages/headToHead.json", ReportStages::headToHead(nlohmann::json::array({ReportStages::configuration("out/other.cfg", 100)})));
   try
   {
     ReportData::tables(ReportInputs::read(folder.root().string()));

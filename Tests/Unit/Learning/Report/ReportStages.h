@@ -44,7 +44,7 @@ namespace ReportStages
 
   inline Json headToHead(const Json& configurations)
   {
-    return {{"mode", "headToHead"}, {"seeds", {5001}}, {"matchesPerPolicy", 2}, {"scenarios", {{"learner", "MCSDA"}, {"baseline", "MCSDA"}}}, {"baseline", "Config/Policies/mcsdaImitation.cfg"},
+    return {{"mode", "headToHead"}, {"seeds", Json::array({5001})}, {"matchesPerPolicy", 2}, {"scenarios", {{"learner", "MCSDA"}, {"baseline", "MCSDA"}}}, {"baseline", "Config/Policies/mcsdaImitation.cfg"},
       {"intervals", "Student t"}, {"configurations", configurations}, {"wallSeconds", 1.5}};
   }
 
@@ -71,7 +71,7 @@ namespace ReportStages
   {
     write(directory / "stages/collect.json", {{"demonstrations", 50}, {"matches", 2}, {"accuracy", 0.9}});
     write(directory / "stages/train.json", train(3));
-    write(directory / "stages/headToHead.json", headToHead({configuration("out/mcsdaIteration200.cfg", 200), configuration("out/mcsdaIteration100.cfg", 100)}));
-    write(directory / "stages/initialisation.json", headToHead({configuration("init/mcsdaIteration300.cfg", 300, {{1, 2, 3}, {0, 0, 0}, {3, 4}, {1, 1}})}));
+    write(directory / "stages/headToHead.json", headToHead(Json::array({configuration("out/mcsdaIteration200.cfg", 200), configuration("out/mcsdaIteration100.cfg", 100)})));
+    write(directory / "stages/initialisation.json", headToHead(Json::array({configuration("init/mcsdaIteration300.cfg", 300, {{1, 2, 3}, {0, 0, 0}, {3, 4}, {1, 1}})})));
   }
 }
