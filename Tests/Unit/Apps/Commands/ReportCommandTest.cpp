@@ -113,8 +113,7 @@ TEST(ReportCommand, MalformedJsonNamesTheFileAndTheByte)
   std::string out, err;
   EXPECT_EQ(runCommand("report", {folder.root().string(), "--config", config}, out, err), 2);
   // nlohmann's byte: the characters read up to the offending one, this included (the second comma is the 23rd).
-  EXPECT_EQ(err, "mcsda report: " + folder.path("stages/headToHead.json") +
-      ": byte 23: malformed JSON: parse error at line 1, column 23: syntax error while parsing object key - unexpected ','; expected string literal\n");
+  EXPECT_EQ(err, "mcsda report: " + folder.path("stages/headToHead.json") + ": byte 23: malformed JSON: parse error at line 1, column 23: syntax error while parsing object key - unexpected ','; expected string literal\n");
 }
 
 TEST(ReportCommand, MalformedOptionalStageIsAnErrorToo)

@@ -98,3 +98,22 @@ TEST(ReportData, AMissingKeyNamesTheFile)
     EXPECT_EQ(std::string(error.what()), (folder.root() / "stages/train.json").string() + ": key 'perIteration' not found");
   }
 }
+
+TEST(ReportData, EveryStageGivesItsTableAndEveryTableIsNamed)
+{
+  TemporaryFolder folder;
+  ReportStages::writeFolder(folder.root());
+  ReportStages::writeOptionalStages(folder.root());
+  const nlohmann::json tables = ReportData::tables(ReportInputs::read(folder.root().string()));
+  EXPECT_EQ(tables.size(), std::size(ReportData::tableNames));
+  for(const char* name : ReportData::tableNames)
+    EXPECT_TRUE(tables.contains(name)) << name;
+  // Iterations 0, 50 (initialised) and 0, 100 (non-initialised): a missing one is null.
+  const nlohmann::json& evaluations = tables.at("learningCurveEvaluations").at("rows");
+  ASSERT_EQ(evaluations.size(), 3u);
+  EXPECT_EQ(evaluations[1][0], 50);
+  EXPECT_TRUE(evaluations[1][4].is_null());
+  EXPECT_DOUBLE_EQ(evaluations[2][4].get<double>(), 0.71);
+  EXPECT_TRUE(tables.at("expert").at("rows")[0][4].is_null()) << "the baseline has no difference";
+  EXPECT_DOUBLE_EQ(tables.at("learningCurves").at("rows")[1][2].get<double>(), 0.52);
+}

@@ -57,6 +57,16 @@ namespace ReportStages
       {"written", Json::array()}, {"rollInLogs", 0}, {"perIteration", perIteration}};
   }
 
+  /** An evaluate stage (normal mode) of the policies, the first the baseline. */
+  inline Json evaluation(const std::vector<std::string>& files)
+  {
+    Json policies = Json::array();
+    for(std::size_t p = 0; p < files.size(); ++p)
+      policies.push_back({{"file", files[p]}, {"baseline", p == 0}, {"reward", interval(0.7 + 0.01 * p, 0.02)}, {"defenderInterceptions", 7.5}, {"teamInterceptions", 20.25},
+        {"goalsScored", 1}, {"goalsConceded", 2}, {"difference", p == 0 ? Json() : interval(0.01 * p, 0.02)}});
+    return {{"matches", 2}, {"seeds", Json::array({1, 2})}, {"scenarios", Json::array({"MCSDA", "DirectAttack"})}, {"policies", policies}, {"wallSeconds", 1}};
+  }
+
   inline void write(const std::filesystem::path& file, const Json& json)
   {
     std::filesystem::create_directories(file.parent_path());
@@ -73,5 +83,15 @@ namespace ReportStages
     write(directory / "stages/train.json", train(3));
     write(directory / "stages/headToHead.json", headToHead(Json::array({configuration("out/mcsdaIteration200.cfg", 200), configuration("out/mcsdaIteration100.cfg", 100)})));
     write(directory / "stages/initialisation.json", headToHead(Json::array({configuration("init/mcsdaIteration300.cfg", 300, {{1, 2, 3}, {0, 0, 0}, {3, 4}, {1, 1}})})));
+  }
+
+  /** The optional stages writeFolder leaves out: trainNone (2 iterations), expert, otherOpponent, curveInitialised, curveNone. */
+  inline void writeOptionalStages(const std::filesystem::path& directory)
+  {
+    write(directory / "stages/trainNone.json", train(2));
+    for(const char* stage : {"expert", "otherOpponent"})
+      write(directory / "stages" / (std::string(stage) + ".json"), evaluation({"Config/Policies/mcsdaImitation.cfg", "out/mcsdaIteration100.cfg"}));
+    write(directory / "stages/curveInitialised.json", evaluation({"init/mcsdaImitation.cfg", "init/mcsdaIteration50.cfg"}));
+    write(directory / "stages/curveNone.json", evaluation({"none/mcsdaIteration0.cfg", "none/mcsdaIteration100.cfg"}));
   }
 }
