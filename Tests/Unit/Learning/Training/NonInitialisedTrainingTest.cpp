@@ -12,6 +12,7 @@
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDATrainer.h"
 #include "Learning/Training/TrainingDescription.h"
+#include "Tools/Streams/InStreams.h"
 #include "Unit/Learning/Training/TrainingTestSupport.h"
 #include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
@@ -66,6 +67,10 @@ TEST(NonInitialisedTrainingTest, IterationZeroStandsWithAnEmptyDatasetAndThePoli
   const DefenderPolicy read = PolicyFile::read(folder.path("stand.cfg"));
   EXPECT_EQ(PolicyFile::text(read), PolicyFile::text(trainer.policy()));
   EXPECT_EQ(read.iteration, 0);
+  InMapFile stream(folder.path("stand.cfg")); // as the plugin's DefenderPolicyProvider reads it
+  DefenderPolicy plugin;
+  stream >> plugin;
+  EXPECT_EQ(PolicyFile::text(plugin), PolicyFile::text(trainer.policy()));
   EXPECT_THROW(trainer.start(demonstrations()), std::invalid_argument) << "no demonstrations without initialisation";
 }
 

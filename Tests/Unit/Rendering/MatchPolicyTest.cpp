@@ -4,7 +4,7 @@
  * mcsda match --policy / --opponent-policy: the policy lands in the given team's defender and no
  * other robot; giving the scenario's own policy changes nothing, another one changes the match;
  * a missing file, or a team whose scenario does not play MCSDADefenderCard, is refused (exit 2);
- * a head-to-head match is logged with its searches.
+ * a head-to-head match is logged with its searches; --held-out refuses a used seed of a series.
  */
 
 #include "Learning/Policy/PolicyFile.h"
@@ -89,4 +89,11 @@ TEST(MatchPolicyTest, AHeadToHeadMatchIsLoggedWithItsSearches)
   EXPECT_TRUE(File::exists(folder.path("h.log")));
   const nlohmann::json json = nlohmann::json::parse(out);
   EXPECT_GT(json["searches"]["decisions"].get<int>(), 0) << out;
+}
+
+TEST(MatchPolicyTest, HeldOutRefusesAUsedSeedOfASeries)
+{
+  std::string out, err;
+  EXPECT_EQ(runCommand("match", {"--held-out", "--seed", "5019", "--matches", "3", "--config", config, "--quiet"}, out, err), CommandLine::badInput);
+  EXPECT_NE(err.find("mcsda match: --held-out: seed 5019 is one of the seeds 5001-5020 used for the check against the other opponent style"), std::string::npos) << err;
 }
