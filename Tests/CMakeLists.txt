@@ -156,6 +156,7 @@ set_tests_properties(App.LearnRejectsUnknownClassifier PROPERTIES PASS_REGULAR_E
 mcsda_script_test(App.TrainKilledAndResumedEqualsUninterrupted trainKillResume.sh TrainKillResume "train kill and resume: all checks passed")
 mcsda_script_test(App.RenderReplayDecodesAndRejectsBadInput renderReplay.sh RenderReplay "render replay: all checks passed")
 mcsda_script_test(App.ReplayPlaysInABrowser browserPlayback.sh BrowserPlayback "browser playback: all checks passed")
+mcsda_script_test(App.ExperimentPipelineReusesAndResumes experimentPipeline.sh ExperimentPipeline "experiment pipeline: all checks passed")
 # mcsda report's page in headless Chromium: every image loads, the video plays, no console error.
 mcsda_script_test(App.ReportOpensInABrowser reportInBrowser.sh ReportInBrowser "report in browser: all checks passed")
 mcsda_script_test(App.TrainLogsRollInsWhoseSearchesRender renderSearches.sh RenderSearches "render searches: all checks passed")

@@ -56,6 +56,11 @@ TEST(CommandJsonTest, Scenarios)
   expectJson("scenarios", {"--config", config}, "scenarios");
 }
 
+TEST(CommandJsonTest, Seeds)
+{
+  expectJson("seeds", {"--config", config}, "seeds");
+}
+
 TEST(CommandJsonTest, PolicyInfoWithADataset)
 {
   const TemporaryFolder folder;
