@@ -28,9 +28,13 @@ done
 [ "$(grep -c ': reused (inputs unchanged)' third.txt)" = 6 ] || fail "the third run did not reuse the other 6 stages: $(cat third.txt)"
 
 # Interrupted once the training has begun (SIGINT to the pipeline's process group, as Ctrl-C does), then gone on with.
+# Job control gives the pipeline a process group of its own and leaves SIGINT to it (without, a
+# background job of a script ignores SIGINT).
 rm -rf again
-setsid "$EXPERIMENT" --quick --out again > interrupted.txt 2>&1 &
+set -m
+"$EXPERIMENT" --quick --out again > interrupted.txt 2>&1 &
 pipeline=$!
+set +m
 for _ in $(seq 1 600); do
   [ -f again/work/initialised/checkpoint.dat ] && break
   sleep 0.1

@@ -9,6 +9,7 @@
 #include "CommandLine.h"
 #include "Tools/Messages.h"
 #include "CommonOptions.h"
+#include "IntervalOutput.h"
 #include "HeadToHeadReport.h"
 #include "Progress.h"
 #include "Results.h"
@@ -77,29 +78,12 @@ namespace
     return summary;
   }
 
-  /** low and high are null without an interval. */
-  nlohmann::json json(const MeanInterval& interval)
-  {
-    const auto bound = [&interval](double value) { return interval.hasInterval ? nlohmann::json(value) : nlohmann::json(nullptr); };
-    return {{"mean", interval.mean}, {"low", bound(interval.low)}, {"high", bound(interval.high)}, {"clipped", interval.clipped}};
-  }
-
   /** "[low, high]" (with * if clipped to the quantity's bounds) or "n/a (1 match)". */
   std::string interval(const MeanInterval& interval, const char* format)
   {
     if(!interval.hasInterval)
       return "n/a (" + Figures::count(interval.count, "match", "matches") + ")";
     return Figures::format(format, interval.low, interval.high) + (interval.clipped ? "*" : "");
-  }
-
-  /** What the interval of the difference says about the policy against the baseline. */
-  std::string verdict(const MeanInterval& difference)
-  {
-    if(!difference.hasInterval)
-      return "no verdict from " + Figures::count(difference.count, "match", "matches") + " (a confidence interval needs 2 or more)";
-    return difference.low > 0.0 ? "the reward is higher than the baseline's (95 % CI of the difference above zero)"
-      : difference.high < 0.0   ? "the reward is lower than the baseline's (95 % CI of the difference below zero)"
-                                : "the reward is not different from the baseline's (95 % CI of the difference includes zero)";
   }
 
   void printRow(Results& results, const std::string& name, const Summary& summary, bool baseline, bool search)
@@ -147,9 +131,9 @@ namespace
       const Summary summary = summarise(results[p], results[0]);
       const std::string file = p == 0 ? baselineFile : options.policies[p - 1];
       printRow(out, p == 0 ? file + " (baseline)" : file, summary, p == 0, options.search);
-      nlohmann::json row = {{"file", file}, {"baseline", p == 0}, {"reward", json(summary.reward)}, {"defenderInterceptions", summary.defenderInterceptions},
+      nlohmann::json row = {{"file", file}, {"baseline", p == 0}, {"reward", IntervalOutput::json(summary.reward)}, {"defenderInterceptions", summary.defenderInterceptions},
         {"teamInterceptions", summary.teamInterceptions}, {"goalsScored", summary.scored}, {"goalsConceded", summary.conceded},
-        {"difference", p == 0 ? nlohmann::json(nullptr) : json(summary.difference)}};
+        {"difference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.difference)}};
       if(options.search)
         row["searches"] = {{"decisions", summary.decisions}, {"followed", summary.followed}};
       rows.push_back(row);
@@ -160,7 +144,7 @@ namespace
       const Summary summary = summarise(results[p], results[0]);
       clipped = clipped || summary.reward.clipped || (p > 0 && summary.difference.clipped);
       if(p > 0)
-        out.print("%s: %s\n", options.policies[p - 1].c_str(), verdict(summary.difference).c_str());
+        out.print("%s: %s\n", options.policies[p - 1].c_str(), IntervalOutput::verdict(summary.difference, "the reward", "difference", "match", "matches").c_str());
     }
     if(clipped)
       out.print("*: the t-interval passes a bound of the quantity and is clipped to it (reward [%g, %g], difference [%g, %g])\n", PolicyEvaluation::rewardBounds.lowest,

@@ -4,6 +4,7 @@
 
 #include "HeadToHeadReport.h"
 #include "CommandLine.h"
+#include "IntervalOutput.h"
 #include "Progress.h"
 #include "Results.h"
 #include "Learning/Evaluation/HeadToHeadSummary.h"
@@ -19,8 +20,7 @@ namespace
 
   nlohmann::json json(const MeanInterval& interval)
   {
-    const auto bound = [&interval](double value) { return interval.hasInterval ? nlohmann::json(value) : nlohmann::json(nullptr); };
-    return {{"mean", interval.mean}, {"low", bound(interval.low)}, {"high", bound(interval.high)}, {"clipped", interval.clipped}, {"count", interval.count}};
+    return IntervalOutput::json(interval);
   }
 
   nlohmann::json json(const SidesInterval& sides)
@@ -115,14 +115,6 @@ namespace
     row(out, "possession", perMatch(s.possession.learner, "%.3f"), perMatch(s.possession.baseline, "%.3f"));
   }
 
-  std::string verdict(const MeanInterval& difference)
-  {
-    if(!difference.hasInterval)
-      return "no verdict from " + Figures::count(difference.count, "seed", "seeds") + " (a confidence interval needs 2 or more)";
-    return difference.low > 0.0 ? "the learner's reward is higher than the baseline's (95 % CI of the paired difference above zero)"
-      : difference.high < 0.0   ? "the learner's reward is lower than the baseline's (95 % CI of the paired difference below zero)"
-                                : "the learner's reward is not different from the baseline's (95 % CI of the paired difference includes zero)";
-  }
 }
 
 int HeadToHeadReport::evaluate(const HeadToHeadOptions& options)
@@ -160,7 +152,7 @@ int HeadToHeadReport::evaluate(const HeadToHeadOptions& options)
     clipped = clipped || s.reward.learner.clipped || s.reward.baseline.clipped || s.rewardDifference.clipped || s.possession.learner.clipped || s.possession.baseline.clipped;
   }
   for(std::size_t p = 0; p < learners.size(); ++p)
-    out.print("%s: %s\n", options.policies[p].c_str(), verdict(summaries[p].rewardDifference).c_str());
+    out.print("%s: %s\n", options.policies[p].c_str(), IntervalOutput::verdict(summaries[p].rewardDifference, "the learner's reward", "paired difference", "seed", "seeds").c_str());
   out.print("%s\n", intervalMethods);
   if(clipped)
     out.print("*: the t-interval passes a bound of the quantity and is clipped to it\n");

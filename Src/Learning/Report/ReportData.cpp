@@ -199,10 +199,23 @@ nlohmann::json ReportData::tables(const ReportInput& input)
     iterations.insert(iteration);
   for(const auto& [iteration, value] : none)
     iterations.insert(iteration);
-  Json curves = table({"iteration", "initialisedMeanValue", "nonInitialisedMeanValue"});
+  // Each learner's values in the order of its iterations, and their moving average, by iteration.
+  const auto smoothed = [](const std::map<int, double>& values) {
+    std::vector<double> ordered;
+    for(const auto& [iteration, value] : values)
+      ordered.push_back(value);
+    const std::vector<double> average = ReportData::centredMovingAverage(ordered, ReportData::movingAverageIterations);
+    std::map<int, double> result;
+    std::size_t i = 0;
+    for(const auto& [iteration, value] : values)
+      result[iteration] = average[i++];
+    return result;
+  };
+  std::map<int, double> initialisedAverage = smoothed(initialised), noneAverage = smoothed(none);
+  const auto cell = [](std::map<int, double>& values, int iteration) { return values.count(iteration) ? Json(values[iteration]) : Json(); };
+  Json curves = table({"iteration", "initialisedMeanValue", "nonInitialisedMeanValue", "initialisedMovingAverage", "nonInitialisedMovingAverage"});
   for(int iteration : iterations)
-    curves["rows"].push_back(Json::array(
-      {iteration, initialised.count(iteration) ? Json(initialised[iteration]) : Json(), none.count(iteration) ? Json(none[iteration]) : Json()}));
+    curves["rows"].push_back(Json::array({iteration, cell(initialised, iteration), cell(none, iteration), cell(initialisedAverage, iteration), cell(noneAverage, iteration)}));
   tables["learningCurves"] = curves;
 
   if(input.has("curveInitialised") && input.has("curveNone"))

@@ -17,6 +17,9 @@ namespace ReportData
   /** The window of Fig. 5's centred moving average, in seconds of playing time. */
   constexpr int movingAverageSeconds = 30;
 
+  /** The window of the learning curves' centred moving average of mean V(s, a*), in iterations. */
+  constexpr int movingAverageIterations = 25;
+
   /** The names of all tables there can be (so that a later report removes the CSV of one it has no data for). */
   extern const char* const tableNames[10];
 

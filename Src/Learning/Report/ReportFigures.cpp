@@ -56,9 +56,13 @@ namespace
   std::string script(const std::string& templateText)
   {
     std::string text = templateText;
-    const std::string placeholder = "@MOVING_AVERAGE_SECONDS@", value = std::to_string(ReportData::movingAverageSeconds);
-    for(std::size_t at = text.find(placeholder); at != std::string::npos; at = text.find(placeholder, at + value.size()))
-      text.replace(at, placeholder.size(), value);
+    for(const auto& [placeholder, number] : {std::make_pair(std::string("@MOVING_AVERAGE_SECONDS@"), ReportData::movingAverageSeconds),
+          std::make_pair(std::string("@MOVING_AVERAGE_ITERATIONS@"), ReportData::movingAverageIterations)})
+    {
+      const std::string value = std::to_string(number);
+      for(std::size_t at = text.find(placeholder); at != std::string::npos; at = text.find(placeholder, at + value.size()))
+        text.replace(at, placeholder.size(), value);
+    }
     return text;
   }
 

@@ -147,7 +147,10 @@ namespace
         ReportPage::escape(ReportResults::figure(stage.value("command", Json()))) + "</code></td><td>" + ReportResults::figure(stage.value("wallSeconds", Json())) +
         "</td><td class=\"text\">" + (stage.value("reused", false) ? "yes" : "no") + "</td></tr>\n";
     html += "</table>\n<h3>Seeds</h3>\n<pre>" + ReportPage::escape(run.value("seeds", Json()).dump(2)) + "</pre>\n";
-    html += "<h3>Parameters</h3>\n<pre>" + ReportPage::escape(run.value("parameters", Json()).dump(2)) + "</pre>\n";
+    // The parameters file as it was (a string), or structured values.
+    const Json parameters = run.value("parameters", Json());
+    html += "<h3>Parameters</h3>\n<pre>" + ReportPage::escape(parameters.is_string() ? parameters.get<std::string>() : parameters.dump(2)) + "</pre>\n";
+    html += "<h3>Sizes</h3>\n<pre>" + ReportPage::escape(run.value("sizes", Json()).dump(2)) + "</pre>\n";
     return html;
   }
 }

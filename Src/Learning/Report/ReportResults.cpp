@@ -64,11 +64,14 @@ namespace
     if(tables.contains("fig5Summary"))
     {
       const Json& difference = tables.at("fig5Summary").at("rows").at(2);
-      const bool significant = difference.at(3).is_number() && difference.at(3).get<double>() > 0.;
+      const bool above = difference.at(3).is_number() && difference.at(3).get<double>() > 0.;
+      const bool below = difference.at(4).is_number() && difference.at(4).get<double>() < 0.;
       result.push_back(claim("Fig. 5", "initialisation significantly improves learning",
         "reward difference initialised - non-initialised " + ReportResults::figure(difference.at(2)) + " [" + ReportResults::figure(difference.at(3)) + ", " +
-          ReportResults::figure(difference.at(4)) + "] over " + ReportResults::figure(difference.at(1)) + " matches: " +
-          (significant ? "above 0 (significant at 95 %)" : "not above 0 (not significant at 95 %)")));
+          ReportResults::figure(difference.at(4)) + "] (paired per seed, " + ReportResults::figure(difference.at(1)) + " matches): " +
+          (above      ? "above 0, the initialised learner's reward is higher (significant at 95 %)"
+              : below ? "below 0, the non-initialised learner's reward is higher (significant at 95 %)"
+                      : "includes 0 (no difference significant at 95 %)")));
     }
     else
       result.push_back(claim("Fig. 5", "initialisation significantly improves learning", "not run"));

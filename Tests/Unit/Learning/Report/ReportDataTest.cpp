@@ -64,6 +64,10 @@ TEST(ReportData, TablesSortedByIterationWithFig5FromTheTraces)
   EXPECT_DOUBLE_EQ(fig5[2][2].get<double>(), 1. / 3.);
   EXPECT_EQ(tables.at("learningCurves").at("rows").size(), 3u);
   EXPECT_TRUE(tables.at("learningCurves").at("rows")[0][2].is_null()) << "no non-initialised training";
+  // Mean V 0.51, 0.52, 0.53: the 25-iteration window spans all three at every iteration.
+  EXPECT_DOUBLE_EQ(tables.at("learningCurves").at("rows")[0][3].get<double>(), (0.51 + 0.52 + 0.53) / 3.);
+  EXPECT_DOUBLE_EQ(tables.at("learningCurves").at("rows")[2][3].get<double>(), (0.51 + 0.52 + 0.53) / 3.);
+  EXPECT_TRUE(tables.at("learningCurves").at("rows")[0][4].is_null());
   EXPECT_FALSE(tables.contains("expert"));
 }
 
