@@ -19,7 +19,7 @@ expectOneLine()
 expectOneLine 2 "^mcsda match: unknown option --bogus (see mcsda match --help)$" "$MCSDA" match --bogus
 expectOneLine 2 "^mcsda collect: --threads: 65 is not in \[1, 64\] (see mcsda collect --help)$" "$MCSDA" collect --threads=65
 expectOneLine 2 "^mcsda render: --fps: 0 is not in \[1, 240\]" "$MCSDA" render x.log --fps 0
-expectOneLine 2 "^mcsda train: --backend: quantum is not a rollout back-end (fullSimulator, simplified)" "$MCSDA" train --backend quantum
+expectOneLine 2 "^mcsda train: --backend: quantum is not a rollout back-end (fullMatch, fullSimulator, simplified)" "$MCSDA" train --backend quantum
 expectOneLine 2 "^mcsda: unknown command 'frobnicate'" "$MCSDA" frobnicate
 expectOneLine 2 "no scenario 'Nobody' in $CONFIG/Scenarios (there are: Default, DirectAttack, MCSDA, PassingAttack)$" "$MCSDA" match --learner=Nobody --config "$CONFIG"
 

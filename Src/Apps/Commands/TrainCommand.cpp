@@ -42,7 +42,7 @@ namespace
 
   struct Options
   {
-    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parameters, logs, backend, json;
+    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parameters, logs, backend, rollInStart, json;
     std::vector<int> save = {0, 100, 200, 300, 400, 500};
     int logEvery = 1, iterations = -1, simulations = -1, horizon = -1, steps = -1, threads = 2;
     std::uint64_t seed = 1;
@@ -73,6 +73,8 @@ namespace
       parameters.rollInSteps = options.steps;
     if(!options.backend.empty())
       parameters.backend = options.backend;
+    if(!options.rollInStart.empty())
+      parameters.rollInStart = options.rollInStart;
     if(!RolloutBackends::exists(parameters.backend))
     {
       std::cerr << "mcsda train: unknown rollout back-end '" << parameters.backend << "' (there are: " << RolloutBackends::listed() << ")\n";
@@ -323,6 +325,9 @@ namespace
     app.add_option("--backend", options->backend, "rollout back-end: " + RolloutBackends::listed() + " (default mcsda.cfg's)")
       ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, "a rollout back-end (" + RolloutBackends::listed() + ")"))
       ->type_name("NAME");
+    app.add_option("--roll-in-start", options->rollInStart, "where each roll-in starts: warmUp (its own 0..maxWarmUp ms of play first, the paper) or snapshotBank (a copy of a snapshot from a bank refilled with the current policy every bankRefresh iterations; Docs/MCSDA.md) (default mcsda.cfg's rollInStart)")
+      ->check(CLI::IsMember({"warmUp", "snapshotBank"}))
+      ->type_name("HOW");
     CommonOptions::addSeed(app, options->seed);
     CommonOptions::addThreads(app, options->threads);
     app.add_option("--parameters", options->parameters, "the training parameters (default CONFIG/Learning/mcsda.cfg)")->type_name("FILE");

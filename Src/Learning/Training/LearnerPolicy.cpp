@@ -6,6 +6,19 @@
 #include <stdexcept>
 #include <string>
 
+DefenderPolicy singleActionPolicy(DefenderAction::Action action, const std::string& name)
+{
+  DefenderPolicyNode leaf;
+  leaf.action = action;
+  DefenderPolicyTree tree;
+  tree.nodes.push_back(leaf);
+  DefenderPolicy policy;
+  policy.trees.push_back(tree);
+  policy.name = name;
+  policy.iteration = 0;
+  return policy;
+}
+
 void installPolicy(Match& match, int robot, const DefenderPolicy& policy)
 {
   if(match.frames() == 0)

@@ -11,6 +11,9 @@
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Simulation/Match/Match.h"
 
+/** A policy of one leaf: it always chooses `action`. */
+DefenderPolicy singleActionPolicy(DefenderAction::Action action, const std::string& name);
+
 /** Plays the first step if none was played yet, then gives robot `robot` the policy. */
 void installPolicy(Match& match, int robot, const DefenderPolicy& policy);
 

@@ -33,6 +33,10 @@ STREAMABLE(MCSDAParameters,
   (std::string) backend, /**< The rollout back-end's name (RolloutBackends::names()). */
   (int) maxWarmUp, /**< Each roll-in starts after a random 0..maxWarmUp ms of play (the initial state distribution). */
   (int) maxRollInTime, /**< A roll-in that has not labelled T states after this much match time gives up, ms. */
+  (std::string) rollInStart, /**< warmUp: each roll-in plays its own 0..maxWarmUp ms first (the paper); snapshotBank: it starts from a snapshot of a bank (SnapshotBank.h). */
+  (int) bankSize, /**< snapshotBank: the snapshots in the bank. */
+  (int) bankMatches, /**< snapshotBank: the matches a fill plays (even: half of them with each kick-off team). */
+  (int) bankRefresh, /**< snapshotBank: the bank is filled anew with the current policy every this many iterations. */
   (std::string) learnerScenario, /**< The learner team (its defender plays MCSDADefenderCard). */
   (std::string) opponentScenario, /**< The expert team. */
   (float) ballPositionNoise, /**< Every back-end: standard deviation of the learner's ball estimate at a rollout's start, mm. */

@@ -38,6 +38,10 @@ namespace
     rules.oneOf("backend", parameters.backend, RolloutBackends::names());
     rules.within("maxWarmUp", parameters.maxWarmUp, 0, SimParameterRules::maxDuration);
     rules.within("maxRollInTime", parameters.maxRollInTime, 1, SimParameterRules::maxDuration);
+    rules.oneOf("rollInStart", parameters.rollInStart, {"warmUp", "snapshotBank"});
+    rules.atLeast("bankSize", parameters.bankSize, 1);
+    rules.atLeast("bankMatches", parameters.bankMatches, 1);
+    rules.atLeast("bankRefresh", parameters.bankRefresh, 1);
     rules.nonNegative("ballPositionNoise", parameters.ballPositionNoise);
     rules.nonNegative("ballVelocityNoise", parameters.ballVelocityNoise);
     rules.oneOf("classifier", parameters.classifier, exportableClassifiers());

@@ -3,6 +3,7 @@
  */
 
 #include "MCSDATrainer.h"
+#include "LearnerPolicy.h"
 #include "SearchRecord.h"
 #include "TrainingDescription.h"
 #include "Learning/SearchLog/SearchLog.h"
@@ -14,9 +15,10 @@
 #include <chrono>
 #include <stdexcept>
 
-MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads, TrainingInit init) : model(model), parameters(parameters), initialisation(init), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads)
+MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads, TrainingInit init) : model(model), parameters(parameters), initialisation(init), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads), threads(threads), bank(rollIn, this->parameters)
 {
   state.seed = seed;
+  rollIn.takeMatchSnapshots(evaluator.needsMatchSnapshots());
 }
 
 std::string MCSDATrainer::description(const std::vector<DefenderSample>& demonstrations) const
@@ -63,15 +65,7 @@ std::vector<DefenderSample> MCSDATrainer::imitationSet(const std::vector<Defende
 
 DefenderPolicy MCSDATrainer::standingPolicy()
 {
-  DefenderPolicyNode leaf;
-  leaf.action = DefenderAction::stand;
-  DefenderPolicyTree tree;
-  tree.nodes.push_back(leaf);
-  DefenderPolicy policy;
-  policy.trees.push_back(tree);
-  policy.name = "no initialisation: always stand";
-  policy.iteration = 0;
-  return policy;
+  return singleActionPolicy(DefenderAction::stand, "no initialisation: always stand");
 }
 
 void MCSDATrainer::start(const std::vector<DefenderSample>& demonstrations)
@@ -133,10 +127,7 @@ void MCSDATrainer::iterate(const RollInLog* log)
 {
   const int iteration = state.iteration + 1;
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<Match> match = nextMatchIteration == iteration ? nextMatch.get() : rollIn.prepare(state.seed, iteration);
-  // The next iteration's match does not depend on this iteration's policy: build it meanwhile.
-  nextMatch = std::async(std::launch::async, [this, seed = state.seed, iteration] { return rollIn.prepare(seed, iteration + 1); });
-  nextMatchIteration = iteration + 1;
+  std::unique_ptr<Match> match = rollInMatch(iteration);
   std::unique_ptr<MatchRecorder> recorder;
   if(log)
   {
@@ -144,7 +135,7 @@ void MCSDATrainer::iterate(const RollInLog* log)
     MatchLogPaths::record(header, log->scene, match->setup().configDirectory);
     recorder = std::make_unique<MatchRecorder>(log->path, header, *match);
   }
-  states = rollIn.play(state.policy, state.seed, iteration, *match, recorder.get());
+  states = bankFill >= 0 ? rollIn.playFrom(state.policy, *match, recorder.get()) : rollIn.play(state.policy, state.seed, iteration, *match, recorder.get());
   const auto rolledIn = std::chrono::steady_clock::now();
   values = evaluator.evaluate(states, state.policy, state.seed, iteration, recorder != nullptr);
   const auto evaluated = std::chrono::steady_clock::now();
@@ -175,6 +166,42 @@ void MCSDATrainer::iterate(const RollInLog* log)
   state.iteration = iteration;
   retrain();
   timing.retraining += std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluated).count();
+}
+
+std::unique_ptr<Match> MCSDATrainer::rollInMatch(int iteration)
+{
+  if(parameters.rollInStart == "snapshotBank")
+  {
+    const int fill = (iteration - 1) / std::max(1, parameters.bankRefresh);
+    if(fill != bankFill)
+    {
+      bank.fill(policyOfIteration(fill * std::max(1, parameters.bankRefresh)), state.seed, fill, threads);
+      bankFill = fill;
+    }
+    return bank.draw(state.seed, iteration);
+  }
+  std::unique_ptr<Match> match = nextMatchIteration == iteration ? nextMatch.get() : rollIn.prepare(state.seed, iteration);
+  // The next iteration's match does not depend on this iteration's policy: build it meanwhile.
+  nextMatch = std::async(std::launch::async, [this, seed = state.seed, iteration] { return rollIn.prepare(seed, iteration + 1); });
+  nextMatchIteration = iteration + 1;
+  return match;
+}
+
+DefenderPolicy MCSDATrainer::policyOfIteration(int k) const
+{
+  if(k == state.iteration)
+    return state.policy;
+  if(k > state.iteration || k < 0)
+    throw std::logic_error("the policy of iteration " + std::to_string(k) + " is asked for at iteration " + std::to_string(state.iteration));
+  std::vector<DefenderSample> samples;
+  for(const DefenderSample& sample : state.dataset)
+    if(static_cast<int>(sample.iteration) <= k)
+      samples.push_back(sample);
+  if(samples.empty())
+    return standingPolicy();
+  DefenderPolicy policy = learnDefenderPolicy(samples, learner);
+  policy.iteration = k;
+  return policy;
 }
 
 void MCSDATrainer::retrain()

@@ -18,6 +18,7 @@
 #include "MCSDAParameters.h"
 #include "RollIn.h"
 #include "RolloutEvaluator.h"
+#include "SnapshotBank.h"
 #include "TrainerCheckpoint.h"
 #include "TrainingInit.h"
 #include <future>
@@ -101,12 +102,21 @@ public:
 private:
   void retrain();
 
+  /** The policy after iteration k <= iteration(), learned again from the dataset's samples of iterations 0..k (as retrain() learned it then). */
+  DefenderPolicy policyOfIteration(int k) const;
+
+  /** The match an iteration's roll-in plays: from the bank of snapshots (filled first if due), or a new one to warm up. */
+  std::unique_ptr<Match> rollInMatch(int iteration);
+
   const SimModel& model;
   MCSDAParameters parameters;
   TrainingInit initialisation;
   PolicyLearnerSettings learner;
   RollIn rollIn;
   RolloutEvaluator evaluator;
+  int threads;
+  SnapshotBank bank;
+  int bankFill = -1; /**< The number of the bank's fill (SnapshotBank::fill), -1 before the first. */
   TrainerCheckpoint state;
   std::vector<RolloutStart> states;
   std::vector<ActionValues> values;

@@ -41,8 +41,27 @@ public:
    */
   std::unique_ptr<Match> prepare(std::uint64_t seed, int iteration) const;
 
+  /** A roll-in match of the given match seed and kick-off team (0 or 1). */
+  std::unique_ptr<Match> prepareMatch(std::uint64_t matchSeed, int kickOffTeam) const;
+
+  /**
+   * The roll-in from a match that is already under way (a start drawn from a bank of snapshots):
+   * no warm-up, every decision from the match's first step on is a state.
+   */
+  std::vector<RolloutStart> playFrom(const DefenderPolicy& policy, Match& match, MatchRecorder* recorder = nullptr) const;
+
+  /** Whether every state gets a snapshot of the match just before the learner's decision (RolloutStart::match). */
+  void takeMatchSnapshots(bool take) { snapshots = take; }
+
+  /** The learner's robot index in a roll-in's match (throws std::runtime_error if the scene has none). */
+  int learnerIndex() const;
+
 private:
+  /** Plays until T states are labelled or maxRollInTime ran out after warmUpEnd (playing time, ms). */
+  std::vector<RolloutStart> collect(Match& match, unsigned warmUpEnd, MatchRecorder* recorder) const;
+
   const SimModel& model;
   std::string configDirectory;
   const MCSDAParameters& parameters;
+  bool snapshots = false;
 };

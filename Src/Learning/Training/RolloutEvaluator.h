@@ -46,6 +46,9 @@ public:
   /** What the training parameters give every back-end. */
   static RolloutSettings settings(const SimModel& model, const MCSDAParameters& parameters);
 
+  /** Whether the back-end's rollouts start from snapshots of the whole match (RolloutStart::match). */
+  bool needsMatchSnapshots() const { return backend->needsMatchSnapshots(); }
+
   /** The text of the back-end's parameter file (what a checkpoint's fingerprint covers). */
   const std::string& backendParameters() const { return backendText; }
 

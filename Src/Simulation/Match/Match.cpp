@@ -20,21 +20,32 @@ namespace
 
 Match::Match(const MatchSetup& setup) : Match(setup, loadModel(setup)) {}
 
-Match::Match(const MatchSetup& setup, const SimModel& model) : matchSetup(setup), simModel(model), stats(model)
+Match::Match(const MatchSetup& setup, const SimModel& model) : matchSetup(setup), stats(model)
 {
-  init();
+  init(model);
 }
 
-void Match::init()
+Match::Match(const Match& other) :
+  matchSetup(other.matchSetup), sharedModel(other.sharedModel), world(other.world), communication(std::make_unique<SimulatedTeamCommunication>(*other.communication)),
+  stats(other.stats), ballHistory(other.ballHistory), stepEvents(other.stepEvents), frameCount(other.frameCount), thought(other.thought)
+{
+  robots.reserve(other.robots.size());
+  for(const std::unique_ptr<SimulatedRobot>& robot : other.robots)
+    robots.push_back(std::make_unique<SimulatedRobot>(*robot));
+}
+
+void Match::init(SimModel model)
 {
   if(matchSetup.halfDuration >= 0)
-    simModel.referee.halfDuration = matchSetup.halfDuration;
+    model.referee.halfDuration = matchSetup.halfDuration;
   if(matchSetup.oracle >= 0)
-    simModel.perception.oracle = matchSetup.oracle != 0;
+    model.perception.oracle = matchSetup.oracle != 0;
   for(int team = 0; team < 2; ++team)
-    if(simModel.teamSize(team) > MAX_NUM_PLAYERS)
-      throw std::runtime_error("team " + std::to_string(team + 1) + " has " + std::to_string(simModel.teamSize(team)) + " robots; the B-Human 2021 GameController data allows " +
+    if(model.teamSize(team) > MAX_NUM_PLAYERS)
+      throw std::runtime_error("team " + std::to_string(team + 1) + " has " + std::to_string(model.teamSize(team)) + " robots; the B-Human 2021 GameController data allows " +
         std::to_string(MAX_NUM_PLAYERS));
+  sharedModel = std::make_shared<const SimModel>(std::move(model));
+  const SimModel& simModel = *sharedModel;
   stats = MatchStatistics(simModel);
   world = SimWorld::initialState(simModel, matchSetup.seed, matchSetup.kickOffTeam);
   if(matchSetup.startPlaying)
@@ -45,8 +56,17 @@ void Match::init()
   ballHistory.emplace_back(world.time, world.ball);
 }
 
+void Match::reseed(SimRandom& random)
+{
+  world.random.reseed(random.next());
+  communication->reseed(random.next());
+  for(std::unique_ptr<SimulatedRobot>& robot : robots)
+    robot->reseedPerception(random.next());
+}
+
 const SimBallState& Match::delayedBall() const
 {
+  const SimModel& simModel = *sharedModel;
   const unsigned latency = static_cast<unsigned>(std::max(0, simModel.perception.ballLatency));
   for(auto entry = ballHistory.rbegin(); entry != ballHistory.rend(); ++entry)
     if(entry->first + latency <= world.time)
@@ -54,14 +74,20 @@ const SimBallState& Match::delayedBall() const
   return ballHistory.front().second;
 }
 
+bool Match::thinksInNextStep() const
+{
+  // Behaviour frame k is due at k / behaviorRate seconds.
+  const unsigned nextFrame = static_cast<unsigned>(static_cast<std::uint64_t>(frameCount) * 1000u / static_cast<unsigned>(sharedModel->match.behaviorRate));
+  return !world.game.over && world.time >= nextFrame;
+}
+
 bool Match::step()
 {
+  const SimModel& simModel = *sharedModel;
   stepEvents.clear();
   if(world.game.over)
     return false;
-  // Behaviour frame k is due at k / behaviorRate seconds.
-  const unsigned nextFrame = static_cast<unsigned>(static_cast<std::uint64_t>(frameCount) * 1000u / static_cast<unsigned>(simModel.match.behaviorRate));
-  thought = world.time >= nextFrame;
+  thought = thinksInNextStep();
   if(thought)
   {
     communication->deliver(world.time);

@@ -53,7 +53,7 @@ public:
 
   bool isOver() const { return world.game.over; }
   const MatchSetup& setup() const { return matchSetup; }
-  const SimModel& model() const { return simModel; }
+  const SimModel& model() const { return *sharedModel; }
   const WorldState& state() const { return world; }
   const MatchStatistics& statistics() const { return stats; }
   SimulatedRobot& robot(int index) { return *robots[index]; }
@@ -61,6 +61,9 @@ public:
 
   /** The events of the last step. */
   const std::vector<SimEvent>& events() const { return stepEvents; }
+
+  /** Whether the next step will begin with a behaviour frame. */
+  bool thinksInNextStep() const;
 
   /** Whether the last step began with a behaviour frame. */
   bool thoughtInLastStep() const { return thought; }
@@ -75,16 +78,28 @@ public:
     double world = 0.0; /**< Physics, referee, statistics. */
   };
 
+  /**
+   * Gives every random generator of the match a new seed drawn from `random` (the world's, the
+   * team communication's, every robot's perception, in this order); everything else is kept.
+   * Continuations of one snapshot reseeded differently are different futures of the same state.
+   */
+  void reseed(SimRandom& random);
+
   /** Measures from now on where the time goes (costs a few clock reads per robot and frame). */
   void enableProfiling();
   const Timings& timings() const { return timing; }
 
 private:
-  void init();
+  friend class MatchSnapshot;
+  /** A copy of a match: its model shared, everything else copied (MatchSnapshot). */
+  Match(const Match& other);
+  Match& operator=(const Match&) = delete;
+
+  void init(SimModel model);
   const SimBallState& delayedBall() const;
 
   MatchSetup matchSetup;
-  SimModel simModel;
+  std::shared_ptr<const SimModel> sharedModel; /**< Shared by a match and its copies, unchanged after init(). */
   WorldState world;
   std::unique_ptr<SimulatedTeamCommunication> communication;
   std::vector<std::unique_ptr<SimulatedRobot>> robots;

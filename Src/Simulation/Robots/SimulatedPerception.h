@@ -32,6 +32,9 @@ public:
    */
   void update(const SimModel& model, const WorldState& state, const SimBallState& delayedBall, RobotPose& robotPose, BallModel& ballModel, ObstacleModel& obstacleModel);
 
+  /** A new random generator; the errors and the estimate are kept (MatchSnapshot's continuations). */
+  void reseed(std::uint64_t seed) { random.reseed(seed); }
+
   /** Whether the robot would see a ball at this world position now (range, field of view, occlusion). */
   bool canSee(const SimModel& model, const WorldState& state, const Vector2f& ball) const;
 

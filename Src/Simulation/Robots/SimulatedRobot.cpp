@@ -30,6 +30,19 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
   settings.playerNumber = robot.number;
   settings.scenario = scenario;
   robotProcess = std::make_unique<RobotProcess>(settings, configDirectory);
+  odometryOrigin = robot.startPose;
+  bindRepresentations();
+}
+
+SimulatedRobot::SimulatedRobot(const SimulatedRobot& other) :
+  index(other.index), robotProcess(std::make_unique<RobotProcess>(*other.robotProcess)), perception(other.perception), gameController(other.gameController),
+  frameSeconds(other.frameSeconds), odometryOrigin(other.odometryOrigin)
+{
+  bindRepresentations();
+}
+
+void SimulatedRobot::bindRepresentations()
+{
   RobotProcess& p = *robotProcess;
   theFrameInfo = &p.get<FrameInfo>("FrameInfo");
   theGameInfo = &p.get<GameInfo>("GameInfo");
@@ -39,7 +52,6 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
   theExtendedGameInfo = &p.get<ExtendedGameInfo>("ExtendedGameInfo");
   theMotionInfo = &p.get<MotionInfo>("MotionInfo");
   theOdometryData = &p.get<OdometryData>("OdometryData");
-  odometryOrigin = robot.startPose;
   theRobotPose = &p.get<RobotPose>("RobotPose");
   theBallModel = &p.get<BallModel>("BallModel");
   theObstacleModel = &p.get<ObstacleModel>("ObstacleModel");

@@ -31,6 +31,13 @@ public:
   /** Builds the robot's process for the scenario (ConfigError / ModuleGraphError on bad configuration). */
   SimulatedRobot(const SimModel& model, int index, const std::string& configDirectory, const std::string& scenario, std::uint64_t seed);
 
+  /** A copy of a robot: its process (blackboard, modules, cards, skills), perception and GameController state (MatchSnapshot). */
+  SimulatedRobot(const SimulatedRobot& other);
+  SimulatedRobot& operator=(const SimulatedRobot&) = delete;
+
+  /** Gives the robot's perception a new random generator (its state is kept). */
+  void reseedPerception(std::uint64_t seed) { perception.reseed(seed); }
+
   /**
    * One behaviour frame: perceive, decide, and put the motion command into the state.
    * @param delayedBall The ball as perception sees it (with latency).
@@ -56,6 +63,8 @@ public:
   RobotProcess& process() { return *robotProcess; }
 
 private:
+  /** Looks up the representations the simulator writes and reads in the robot's blackboard. */
+  void bindRepresentations();
   void updateTeamBall(unsigned now);
   Teammate message(unsigned now) const;
 

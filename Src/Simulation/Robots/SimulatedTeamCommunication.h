@@ -20,6 +20,9 @@ class SimulatedTeamCommunication
 public:
   SimulatedTeamCommunication(const SimModel& model, std::uint64_t seed);
 
+  /** A new random generator; the messages in transit are kept (MatchSnapshot's continuations). */
+  void reseed(std::uint64_t seed) { random.reseed(seed); }
+
   /** Whether a robot's next message is due. */
   bool isDue(unsigned now, int robot) const { return now >= nextSend[robot]; }
 

@@ -21,6 +21,8 @@ const std::vector<RandomStreamInfo>& RandomStreams::all()
     {RandomStream::crossValidationFolds, 1, "crossValidationFolds", "learn --compare: the stratified folds"},
     {RandomStream::classifier, 1, "classifier", "the classifier's training (seeds OpenCV's cv::RNG)"},
     {RandomStream::ratioBootstrap, 1, "ratioBootstrap", "evaluate --head-to-head: the seeds resampled for the interception ratio's bootstrap interval"},
+    {RandomStream::snapshotBankFill, 1, "snapshotBankFill", "mcsda train (rollInStart = snapshotBank): the matches that fill the bank of roll-in starts and the times of their snapshots, per fill and match"},
+    {RandomStream::snapshotBankDraw, 1, "snapshotBankDraw", "mcsda train (rollInStart = snapshotBank): the snapshot an iteration's roll-in starts from and the reseeding of its copy, per iteration"},
   };
   return streams;
 }

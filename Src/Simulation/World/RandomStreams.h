@@ -30,6 +30,8 @@ enum class RandomStream : std::uint64_t
   crossValidationFolds = 2007, /**< learn --compare: the stratified folds. */
   classifier = 2008, /**< The classifier's own generator (OpenCV's cv::RNG: the one other family, seeded from this stream). */
   ratioBootstrap = 2009, /**< evaluate --head-to-head: the resampled seeds of the interception ratio's bootstrap interval. */
+  snapshotBankFill = 2010, /**< MCSDA: the matches that fill a bank of roll-in starts and the times of their snapshots, per fill and match. */
+  snapshotBankDraw = 2011, /**< MCSDA: which snapshot of the bank an iteration's roll-in starts from, and the reseeding of its copy. */
 };
 
 struct RandomStreamInfo

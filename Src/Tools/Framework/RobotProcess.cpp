@@ -15,6 +15,13 @@ RobotProcess::RobotProcess(const Settings& settings, const std::string& configDi
   modules->instantiate(blackboard);
 }
 
+RobotProcess::RobotProcess(const RobotProcess& other) : settings(other.settings), configDirectory(other.configDirectory), threadsFile(other.threadsFile)
+{
+  Global::Scope scope(settings, configDirectory);
+  blackboard.copyFrom(other.blackboard);
+  modules = std::make_unique<ModuleManager>(*other.modules, blackboard);
+}
+
 void RobotProcess::execute()
 {
   Global::Scope scope(settings, configDirectory);

@@ -19,7 +19,11 @@ class RobotProcess
 public:
   /** Reads threads.cfg, builds the module graph and creates the modules (ConfigError / ModuleGraphError). */
   RobotProcess(const Settings& settings, const std::string& configDirectory);
-  RobotProcess(const RobotProcess&) = delete;
+  /**
+   * Host extension (whole-match snapshots): a copy of another robot's process, its blackboard
+   * copied and every module, card and skill copied onto the new blackboard.
+   */
+  RobotProcess(const RobotProcess& other);
   RobotProcess& operator=(const RobotProcess&) = delete;
 
   /** Executes one frame of the module graph. */

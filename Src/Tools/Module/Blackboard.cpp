@@ -28,6 +28,14 @@ Blackboard& Blackboard::getInstance()
   return *currentBlackboard;
 }
 
+void Blackboard::copyFrom(const Blackboard& other)
+{
+  if(!entries.empty())
+    throw std::logic_error("a blackboard can only be made a copy while it is empty");
+  for(const auto& [name, entry] : other.entries)
+    entries.emplace(name, Entry{entry.copy(*entry.data), entry.type, entry.copy});
+}
+
 Streamable& Blackboard::operator[](const std::string& name)
 {
   const auto i = entries.find(name);

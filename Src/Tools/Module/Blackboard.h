@@ -46,9 +46,15 @@ public:
         throw std::logic_error(std::string("representation '") + name + "' is used with two different types");
       return static_cast<T&>(*i->second.data);
     }
-    Entry& entry = entries.emplace(name, Entry{std::make_unique<T>(), std::type_index(typeid(T))}).first->second;
+    Entry& entry = entries.emplace(name, Entry{std::make_unique<T>(), std::type_index(typeid(T)), &copyOf<T>}).first->second;
     return static_cast<T&>(*entry.data);
   }
+
+  /**
+   * Host extension (whole-match snapshots): makes this blackboard, which must be empty, a copy of
+   * another one, every representation copy-constructed. Throws std::logic_error if it is not empty.
+   */
+  void copyFrom(const Blackboard& other);
 
   /** Whether a representation exists. */
   bool exists(const std::string& name) const { return entries.count(name) != 0; }
@@ -64,10 +70,16 @@ public:
   static Blackboard& getInstance();
 
 private:
+  template<typename T> static std::unique_ptr<Streamable> copyOf(const Streamable& representation)
+  {
+    return std::make_unique<T>(static_cast<const T&>(representation));
+  }
+
   struct Entry
   {
     std::unique_ptr<Streamable> data;
     std::type_index type;
+    std::unique_ptr<Streamable> (*copy)(const Streamable& representation);
   };
   std::map<std::string, Entry> entries;
 };

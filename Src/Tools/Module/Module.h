@@ -57,12 +57,19 @@ public:
   };
 
   ModuleBase() = default;
-  ModuleBase(const ModuleBase&) = delete;
   ModuleBase& operator=(const ModuleBase&) = delete;
   virtual ~ModuleBase() = default;
 
   /** Host extension: called once per frame before the module's update methods. */
   virtual void beforeUpdates() {}
+
+protected:
+  /**
+   * Host extension (whole-match snapshots, Docs/Snapshots.md): a module is copied with its copy
+   * constructor while the copy's blackboard is current; the references of REQUIRES, USES and
+   * MODIFIES are bound anew to that blackboard, everything else is copied member by member.
+   */
+  ModuleBase(const ModuleBase&) = default;
 };
 
 /** The static description of a module type, registered by MAKE_MODULE. */
@@ -71,6 +78,7 @@ struct ModuleDescriptor
   const char* name;
   ModuleBase::Category category;
   ModuleBase* (*create)();
+  ModuleBase* (*copy)(const ModuleBase& module); /**< A copy on the current blackboard (MatchSnapshot). */
   void (*getModuleInfo)(std::vector<ModuleBase::Info>& info);
   void (*extraInfo)(std::vector<ModuleBase::Info>& info); /**< Optional (3rd argument of MAKE_MODULE). */
 
@@ -136,6 +144,8 @@ std::string lowerFirstName(const std::string& name);
       if(mcsdaLoadParameters) \
         loadModuleParameters(static_cast<Name##Module::Parameters&>(*this), #Name, fileName); \
     } \
+    /* A copy: the parameters copied, the references bound to the current blackboard by their initialisers. */ \
+    Name##Base(const Name##Base& other) : ModuleBase(other), Name##Module::Parameters(other) {} \
     static void getModuleInfo(std::vector<ModuleBase::Info>& info) \
     { \
       static_cast<void>(info); \
@@ -151,5 +161,6 @@ std::string lowerFirstName(const std::string& name);
 #define MAKE_MODULE(...) MCSDA_PP_L1_CAT(MCSDA_PP_MAKE_MODULE_, MCSDA_PP_COUNT(__VA_ARGS__))(__VA_ARGS__)
 #define MCSDA_PP_MAKE_MODULE_2(Name, category) MCSDA_PP_MAKE_MODULE_3(Name, category, nullptr)
 #define MCSDA_PP_MAKE_MODULE_3(Name, category, extra) \
-  static const ModuleDescriptor the##Name##Descriptor = {#Name, ModuleBase::category, []() -> ModuleBase* { return new Name; }, &Name::getModuleInfo, extra}; \
+  static const ModuleDescriptor the##Name##Descriptor = {#Name, ModuleBase::category, []() -> ModuleBase* { return new Name; }, \
+    [](const ModuleBase& module) -> ModuleBase* { return new Name(static_cast<const Name&>(module)); }, &Name::getModuleInfo, extra}; \
   static ModuleRegistration the##Name##Module(the##Name##Descriptor)

@@ -133,6 +133,18 @@ ModuleManager::ModuleManager(const ThreadsConfiguration& configuration, const st
   }
 }
 
+ModuleManager::ModuleManager(const ModuleManager& other, Blackboard& blackboard)
+{
+  Blackboard::Scope scope(blackboard);
+  nodes.reserve(other.nodes.size());
+  for(const Node& node : other.nodes)
+  {
+    if(!node.instance)
+      throw std::logic_error(std::string("module ") + node.descriptor->name + " cannot be copied before it exists");
+    nodes.push_back({node.descriptor, node.provides, node.requires_, std::unique_ptr<ModuleBase>(node.descriptor->copy(*node.instance)), {}, nullptr});
+  }
+}
+
 void ModuleManager::instantiate(Blackboard& blackboard)
 {
   Blackboard::Scope scope(blackboard);

@@ -67,6 +67,14 @@ public:
    */
   ModuleManager(const ThreadsConfiguration& configuration, const std::string& source);
 
+  /**
+   * A copy of another graph with every module copied (ModuleDescriptor::copy) onto `blackboard`,
+   * which must already hold copies of the other graph's representations (Blackboard::copyFrom).
+   */
+  ModuleManager(const ModuleManager& other, Blackboard& blackboard);
+  ModuleManager(const ModuleManager&) = delete;
+  ModuleManager& operator=(const ModuleManager&) = delete;
+
   /** Reads threads.cfg from the current search path (ConfigError / ModuleGraphError on problems). */
   static ThreadsConfiguration loadConfiguration(std::string& path);
 

@@ -39,6 +39,9 @@ public:
 
   /** One rollout from a roll-in state: the summed reward of H steps, the first action given, then the policy; its course into trace if given. */
   virtual float rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, RolloutTrace* trace) const = 0;
+
+  /** Whether its rollouts start from RolloutStart::match (the roll-in then takes a snapshot before every decision). */
+  virtual bool needsMatchSnapshots() const { return false; }
 };
 
 namespace RolloutBackends
@@ -54,7 +57,7 @@ namespace RolloutBackends
   /** The registered names, in alphabetical order. */
   std::vector<std::string> names();
 
-  /** The names as one line for messages and --help: "fullSimulator, simplified". */
+  /** The names as one line for messages and --help: "fullMatch, fullSimulator, simplified". */
   std::string listed();
 
   /** The one-line summary of a back-end ("" if there is none of that name). */

@@ -91,6 +91,19 @@ BehaviorControl::BehaviorControl() : theArmMotionRequest(Blackboard::getInstance
     throw ConfigError("behaviorControl.cfg: rootCard '" + rootCard + "' is not a card (known cards: " + CardRegistry::listOfNames() + ")");
 }
 
+BehaviorControl::BehaviorControl(const BehaviorControl& other) : BehaviorControlBase(other),
+                                                                 theArmMotionRequest(Blackboard::getInstance().alloc<ArmMotionRequest>("ArmMotionRequest")),
+                                                                 theMotionRequest(Blackboard::getInstance().alloc<MotionRequest>("MotionRequest"))
+{
+  skillRegistry = std::make_unique<SkillRegistry>(*other.skillRegistry);
+  SkillRegistry::Scope skillScope(*skillRegistry);
+  cardRegistry = std::make_unique<CardRegistry>(*other.cardRegistry);
+  theActivitySkill = &skillRegistry->getSkill<Skills::ActivitySkill>("Activity");
+  theLookForwardSkill = &skillRegistry->getSkill<Skills::LookForwardSkill>("LookForward");
+  theStandSkill = &skillRegistry->getSkill<Skills::StandSkill>("Stand");
+  theRootCard = cardRegistry->getCard(rootCard);
+}
+
 BehaviorControl::~BehaviorControl()
 {
   // Cards call skills: destroy them first.

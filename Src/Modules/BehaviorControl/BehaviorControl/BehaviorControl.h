@@ -54,6 +54,8 @@ class BehaviorControl : public BehaviorControlBase
 {
 public:
   BehaviorControl();
+  /** A copy with copies of every skill and card (made while the copy's blackboard is current). */
+  BehaviorControl(const BehaviorControl& other);
   ~BehaviorControl() override;
 
   /** The requirements of all cards and skills (the extra info of MAKE_MODULE). */

@@ -25,12 +25,15 @@ DefenderFeatures DefenderActionProvider::features(const RobotPose& robotPose, co
   return features;
 }
 
+bool DefenderActionProvider::isDue(const DefenderAction& action, unsigned now, int decisionPeriod)
+{
+  return action.timeWhenDecided == 0 || now < action.timeWhenDecided || static_cast<int>(now - action.timeWhenDecided) >= decisionPeriod;
+}
+
 void DefenderActionProvider::update(DefenderAction& theDefenderAction)
 {
   theDefenderAction.decisionPeriod = decisionPeriod;
-  const bool due = theDefenderAction.timeWhenDecided == 0 || theFrameInfo.time < theDefenderAction.timeWhenDecided ||
-    static_cast<int>(theFrameInfo.time - theDefenderAction.timeWhenDecided) >= decisionPeriod;
-  if(!due)
+  if(!isDue(theDefenderAction, theFrameInfo.time, decisionPeriod))
     return;
   const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
   theDefenderAction.features = features(theRobotPose, theFieldBall, theBallModel, ownBall);

@@ -46,6 +46,9 @@ public:
   /** A decisionPeriod or ballSeenTimeout out of range is reported and clipped into it. */
   DefenderActionProvider();
 
+  /** Whether the next decision is due in a frame at time `now` (ms), after the last one in `action`. */
+  static bool isDue(const DefenderAction& action, unsigned now, int decisionPeriod);
+
   /** The features of the current situation. */
   static DefenderFeatures features(const RobotPose& robotPose, const FieldBall& fieldBall, const BallModel& ballModel, bool useOwnBall);
 };

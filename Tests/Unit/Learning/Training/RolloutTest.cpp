@@ -55,9 +55,9 @@ TEST(FullSimulatorRolloutTest, RolloutsAreReproducibleFromTheirGenerator)
   EXPECT_GT(towards, away) << "walking towards the ball is worth more";
 }
 
-TEST(RolloutBackendsTest, BothBackEndsAreRegisteredByTheirConfigurationNames)
+TEST(RolloutBackendsTest, TheBackEndsAreRegisteredByTheirConfigurationNames)
 {
-  EXPECT_EQ(RolloutBackends::names(), (std::vector<std::string>{"fullSimulator", "simplified"}));
+  EXPECT_EQ(RolloutBackends::names(), (std::vector<std::string>{"fullMatch", "fullSimulator", "simplified"}));
   EXPECT_FALSE(RolloutBackends::summary("simplified").empty());
   MCSDAParameters parameters = TrainingTestSupport::parameters();
   parameters.backend = "bogus";
@@ -68,7 +68,7 @@ TEST(RolloutBackendsTest, BothBackEndsAreRegisteredByTheirConfigurationNames)
   }
   catch(const std::invalid_argument& error)
   {
-    EXPECT_NE(std::string(error.what()).find("unknown rollout back-end 'bogus' (there are: fullSimulator, simplified)"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("unknown rollout back-end 'bogus' (there are: fullMatch, fullSimulator, simplified)"), std::string::npos) << error.what();
   }
 }
 

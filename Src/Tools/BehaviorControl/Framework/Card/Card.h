@@ -54,12 +54,15 @@ class CardRegistry : public CardRegistryOf<CardRegistry>
       if(mcsdaLoadParameters) \
         loadModuleParameters(static_cast<Name##Card::Parameters&>(*this), #Name, nullptr, folder); \
     } \
+    /* A copy: the parameters copied, the references bound to the current blackboard and skill registry by their initialisers. */ \
+    Name##Base(const Name##Base& other) : Name##Card::Parameters(other), CardClass(other) {} \
     static void getCardInfo(std::vector<ModuleBase::Info>& info) \
     { \
       static_cast<void>(info); \
       MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, dependencies, __VA_ARGS__) \
     } \
     template<typename T> static CardBase* mcsdaCreate() { return new T; } \
+    template<typename T> static CardBase* mcsdaCopy(const CardBase& card) { return new T(static_cast<const T&>(static_cast<const Name##Base&>(card))); } \
 \
   protected: \
     MCSDA_PP_L1_FOR_EACH_BUT_LAST(MCSDA_PP_ENTRY, ref, __VA_ARGS__) \
@@ -68,5 +71,5 @@ class CardRegistry : public CardRegistryOf<CardRegistry>
 #define CARD(Name, header, ...) MCSDA_PP_CARD(Name, Card, "BehaviorControl/", __VA_ARGS__)
 
 #define MAKE_CARD(Name) \
-  static const CardDescriptor the##Name##Descriptor = {#Name, &Name::mcsdaCreate<Name>, &Name::getCardInfo}; \
+  static const CardDescriptor the##Name##Descriptor = {#Name, &Name::mcsdaCreate<Name>, &Name::mcsdaCopy<Name>, &Name::getCardInfo}; \
   static CardRegistry::Registration the##Name(the##Name##Descriptor)

@@ -13,7 +13,6 @@ class CardBase
 public:
   explicit CardBase(const char* name) : cardName(name) {}
   virtual ~CardBase() = default;
-  CardBase(const CardBase&) = delete;
   CardBase& operator=(const CardBase&) = delete;
 
   /** Whether the card may be dealt. */
@@ -40,6 +39,9 @@ private:
   unsigned lastFrame = 0; /**< The frame in which the card was played last (0: never). */
 
 protected:
+  /** Host extension (whole-match snapshots): a copy, which the copying registry then owns. */
+  CardBase(const CardBase& other) : cardName(other.cardName), lastFrame(other.lastFrame) {}
+
   /** Names the current state of the card (for the activation graph). */
   void setCardState(const char* state);
   /** The time of the current frame (ms). */

@@ -39,6 +39,17 @@ void CardRegistryBase::createCards(const std::vector<const CardDescriptor*>& des
   {
     cards.emplace_back(descriptor->create());
     cards.back()->registry = this;
+    cardTypes.push_back(descriptor);
+  }
+}
+
+void CardRegistryBase::copyCards(const CardRegistryBase& other)
+{
+  for(std::size_t i = 0; i < other.cards.size(); ++i)
+  {
+    cards.emplace_back(other.cardTypes[i]->copy(*other.cards[i]));
+    cards.back()->registry = this;
+    cardTypes.push_back(other.cardTypes[i]);
   }
 }
 

@@ -19,6 +19,7 @@ struct CardDescriptor
 {
   const char* name;
   CardBase* (*create)();
+  CardBase* (*copy)(const CardBase& card); /**< A copy on the current blackboard and skill registry (MatchSnapshot). */
   void (*getInfo)(std::vector<ModuleBase::Info>& info);
 };
 
@@ -35,7 +36,6 @@ class CardRegistryBase
 public:
   CardRegistryBase() : id(nextId()) {}
   virtual ~CardRegistryBase() = default;
-  CardRegistryBase(const CardRegistryBase&) = delete;
   CardRegistryBase& operator=(const CardRegistryBase&) = delete;
 
   /** A card by name, or nullptr. */
@@ -59,12 +59,20 @@ private:
   }
 
 protected:
+  /** Host extension (whole-match snapshots): the frame counters copied, no cards yet (see copyCards), an id of its own. */
+  CardRegistryBase(const CardRegistryBase& other) :
+    id(nextId()), currentFrameTime(other.currentFrameTime), frame(other.frame), activations(other.activations), depth(other.depth)
+  {}
+
   /** Creates the cards (to be called by the derived registry once it is current). */
   void createCards(const std::vector<const CardDescriptor*>& descriptors);
+  /** Copies the cards of another registry (to be called by the derived registry once it is current). */
+  void copyCards(const CardRegistryBase& other);
 
 private:
   friend class CardBase;
   std::vector<std::unique_ptr<CardBase>> cards;
+  std::vector<const CardDescriptor*> cardTypes; /**< The descriptor of each card. */
   int depth = 0;
 };
 
@@ -96,6 +104,13 @@ public:
   {
     Scope scope(static_cast<Derived&>(*this));
     createCards(descriptors());
+  }
+
+  /** A copy of another registry, every card copied (while the copy's blackboard and skill registry are current). */
+  CardRegistryOf(const CardRegistryOf& other) : CardRegistryBase(other)
+  {
+    Scope scope(static_cast<Derived&>(*this));
+    copyCards(other);
   }
 
   /** All card types of this kind linked into the program. */

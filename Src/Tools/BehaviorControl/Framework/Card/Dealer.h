@@ -73,19 +73,38 @@ public:
 
   template<typename Registry> CardBase* deal(const DeckOfCards<Registry>& deck)
   {
+    rebind<Registry>();
     if(deck.sticky && lastCard && deck.contains(lastCard) && !lastCard->postconditions())
       return lastCard;
     for(std::size_t i = 0; i < deck.cards.size(); ++i)
     {
       CardBase* card = deck[i];
       if(card->preconditions() || (card == lastCard && !card->postconditions()))
-        return lastCard = card;
+        return remember<Registry>(card);
     }
     throw std::logic_error("no card of the deck [" + names(deck) + "] can be dealt");
   }
 
 private:
   CardBase* lastCard = nullptr;
+  const char* lastCardName = nullptr; /**< Its name, ... */
+  unsigned long long lastCardRegistry = 0; /**< ... and the id of its registry: a copied dealer (MatchSnapshot) finds its card in the copy's registry. */
+
+  template<typename Registry> CardBase* remember(CardBase* card)
+  {
+    lastCardName = card->cardName;
+    lastCardRegistry = Registry::theInstance ? Registry::theInstance->id : 0;
+    return lastCard = card;
+  }
+
+  template<typename Registry> void rebind()
+  {
+    if(lastCard && Registry::theInstance && lastCardRegistry != Registry::theInstance->id)
+    {
+      lastCard = Registry::theInstance->getCard(lastCardName);
+      lastCardRegistry = Registry::theInstance->id;
+    }
+  }
 
   template<typename Registry> static std::string names(const DeckOfCards<Registry>& deck)
   {

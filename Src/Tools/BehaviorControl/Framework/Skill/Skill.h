@@ -41,6 +41,8 @@
       if(mcsdaLoadParameters) \
         loadModuleParameters(static_cast<Name##Skill::Parameters&>(*this), #Name, nullptr, "BehaviorControl/"); \
     } \
+    /* A copy: the parameters copied, the references bound to the current blackboard and skill registry by their initialisers. */ \
+    Name##Base(const Name##Base& other) : Name##Skill::Parameters(other), SkillImplementationBase(other) {} \
     static void getSkillInfo(std::vector<ModuleBase::Info>& info) \
     { \
       static_cast<void>(info); \
@@ -56,5 +58,6 @@
   }
 
 #define MAKE_SKILL_IMPLEMENTATION(Name) \
-  static const SkillImplementationDescriptor the##Name##Descriptor = {#Name, []() -> SkillImplementationBase* { return new Name; }, &Name::getSkillInfo, &Name::getImplements}; \
+  static const SkillImplementationDescriptor the##Name##Descriptor = {#Name, []() -> SkillImplementationBase* { return new Name; }, \
+    [](const SkillImplementationBase& implementation) -> SkillImplementationBase* { return new Name(static_cast<const Name&>(implementation)); }, &Name::getSkillInfo, &Name::getImplements}; \
   static SkillImplementationRegistration the##Name##Registration(the##Name##Descriptor)

@@ -23,6 +23,15 @@
 #define MCSDA_PP_SKILL_PARAM_MEMBER_I(type, rest) std::decay_t<MCSDA_PP_FUNWRAP type> MCSDA_PP_FIELD_NAME_I(type, rest){};
 #define MCSDA_PP_SKILL_PARAM_NAME(c, e) MCSDA_PP_FIELD_NAME(e)
 
+/** The interface's copy for another registry (MatchSnapshot). */
+#define MCSDA_PP_SKILL_INTERFACE_COPY(Name) \
+  std::unique_ptr<SkillInterfaceBase> copyFor(SkillRegistry& registry) const override \
+  { \
+    auto copy = std::make_unique<Name##Skill>(skillName, registry); \
+    copy->copyStateFrom(*this); \
+    return copy; \
+  }
+
 #define MCSDA_PP_SKILL_INTERFACE_0(Name) \
   struct Name \
   {}; \
@@ -30,6 +39,7 @@
   { \
   public: \
     using SkillInterfaceOf<Name>::SkillInterfaceOf; \
+    MCSDA_PP_SKILL_INTERFACE_COPY(Name) \
     void operator()() { call(Name{}); } \
   }
 
@@ -42,6 +52,7 @@
   { \
   public: \
     using SkillInterfaceOf<Name>::SkillInterfaceOf; \
+    MCSDA_PP_SKILL_INTERFACE_COPY(Name) \
     void operator()(MCSDA_PP_L1_FOR_EACH_COMMA(MCSDA_PP_SKILL_PARAM_DECL, ~, __VA_ARGS__)) \
     { \
       call(Name{MCSDA_PP_L1_FOR_EACH_COMMA(MCSDA_PP_SKILL_PARAM_NAME, ~, __VA_ARGS__)}); \

@@ -37,6 +37,7 @@ SkillRegistry::SkillRegistry(const std::map<std::string, std::string>& chosenImp
   for(const SkillImplementationDescriptor* descriptor : SkillImplementationDescriptor::all())
   {
     implementations.emplace_back(descriptor->create());
+    implementationTypes.push_back(descriptor);
     std::vector<SkillImplementsEntry> skills;
     descriptor->getImplements(skills);
     for(const SkillImplementsEntry& entry : skills)
@@ -71,6 +72,25 @@ SkillRegistry::SkillRegistry(const std::map<std::string, std::string>& chosenImp
       throw std::runtime_error(source + ": skill '" + skill + "' has several implementations (" + names + "); choose one in skillImplementations");
     }
   }
+  for(auto& [name, skill] : interfaces)
+    linkInterface(*skill);
+}
+
+SkillRegistry::SkillRegistry(const SkillRegistry& other) : frame(other.frame), currentFrameTime(other.currentFrameTime)
+{
+  Scope scope(*this);
+  // The interfaces first, so that the implementations' CALLS find them rather than make new ones.
+  for(const auto& [name, skill] : other.interfaces)
+    interfaces.emplace(name, skill->copyFor(*this));
+  std::map<const SkillImplementationBase*, SkillImplementationBase*> copyOf;
+  for(std::size_t i = 0; i < other.implementations.size(); ++i)
+  {
+    implementations.emplace_back(other.implementationTypes[i]->copy(*other.implementations[i]));
+    implementationTypes.push_back(other.implementationTypes[i]);
+    copyOf[other.implementations[i].get()] = implementations.back().get();
+  }
+  for(const auto& [skill, implementation] : other.implementationOf)
+    implementationOf[skill] = copyOf.at(implementation);
   for(auto& [name, skill] : interfaces)
     linkInterface(*skill);
 }

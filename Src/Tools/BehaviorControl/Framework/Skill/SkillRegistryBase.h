@@ -24,7 +24,6 @@ class SkillImplementationBase
 public:
   explicit SkillImplementationBase(const char* name) : implementationName(name) {}
   virtual ~SkillImplementationBase() = default;
-  SkillImplementationBase(const SkillImplementationBase&) = delete;
   SkillImplementationBase& operator=(const SkillImplementationBase&) = delete;
 
   /** Called for every implementation before and after each behaviour frame. */
@@ -32,6 +31,10 @@ public:
   virtual void postProcess() {}
 
   const char* const implementationName;
+
+protected:
+  /** Host extension (whole-match snapshots): a copy, which the copying registry then owns. */
+  SkillImplementationBase(const SkillImplementationBase& other) : implementationName(other.implementationName) {}
 };
 
 /** The part of an implementation that serves one skill interface with parameters P. */
@@ -60,6 +63,8 @@ public:
   virtual bool hasImplementation() const = 0;
   /** Links the implementation (nullptr if it does not implement this interface). */
   virtual bool link(SkillImplementationBase& implementation) = 0;
+  /** Host extension (whole-match snapshots): a copy of this interface and its state for another registry (not linked yet). */
+  virtual std::unique_ptr<SkillInterfaceBase> copyFor(SkillRegistry& registry) const = 0;
 
   const std::string skillName;
 
@@ -86,6 +91,13 @@ public:
   }
 
   /** Whether the implementation says that the last call is done. */
+  /** The state of another interface of this skill: when it ran last, with which parameters. */
+  void copyStateFrom(const SkillInterfaceOf& other)
+  {
+    lastFrame = other.lastFrame;
+    lastParameters = other.lastParameters;
+  }
+
   bool isDone() const { return implementation && lastFrame && implementation->isDone(lastParameters); }
   bool isAborted() const { return implementation && lastFrame && implementation->isAborted(lastParameters); }
 
@@ -119,6 +131,7 @@ struct SkillImplementationDescriptor
 {
   const char* name;
   SkillImplementationBase* (*create)();
+  SkillImplementationBase* (*copy)(const SkillImplementationBase& implementation); /**< A copy on the current blackboard and registry (MatchSnapshot). */
   void (*getInfo)(std::vector<ModuleBase::Info>& info); /**< Representations it requires, uses and modifies. */
   void (*getImplements)(std::vector<SkillImplementsEntry>& skills);
 
@@ -159,6 +172,9 @@ public:
    * @param source Name of skills.cfg for error messages.
    */
   SkillRegistry(const std::map<std::string, std::string>& chosenImplementations, const std::string& source);
+  /** Host extension (whole-match snapshots): a copy of every interface and implementation, made while the copy's blackboard is current. */
+  SkillRegistry(const SkillRegistry& other);
+  SkillRegistry& operator=(const SkillRegistry&) = delete;
   ~SkillRegistry();
 
   /** The interface object of a skill (created and linked on first use). */
@@ -192,6 +208,7 @@ public:
 
 private:
   std::vector<std::unique_ptr<SkillImplementationBase>> implementations;
+  std::vector<const SkillImplementationDescriptor*> implementationTypes; /**< The descriptor of each implementation. */
   std::map<std::string, SkillImplementationBase*> implementationOf; /**< Interface name -> chosen implementation. */
   std::map<std::string, std::unique_ptr<SkillInterfaceBase>> interfaces;
 

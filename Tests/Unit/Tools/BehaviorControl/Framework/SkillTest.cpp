@@ -231,7 +231,7 @@ namespace
 
   private:
     SkillImplementationDescriptor descriptor{"TestFwSkChoiceB", []() -> SkillImplementationBase* { return new TestFwSkChoiceB; },
-      &TestFwSkChoiceB::getSkillInfo, &TestFwSkChoiceB::getImplements};
+      [](const SkillImplementationBase& other) -> SkillImplementationBase* { return new TestFwSkChoiceB(static_cast<const TestFwSkChoiceB&>(other)); }, &TestFwSkChoiceB::getSkillInfo, &TestFwSkChoiceB::getImplements};
   };
 
   STREAMABLE(TestFwSkImplementationChoice,
