@@ -21,6 +21,7 @@
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
 #include "Tools/Framework/RobotProcess.h"
+#include "Simulation/Match/MatchSnapshot.h"
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -33,8 +34,25 @@ namespace
     "graph of the configured scenario (threads.cfg on the search path), creates every card and skill,\n"
     "plays frames and prints the graph, the cards played and the motion requested (INITIAL, READY,\n"
     "PLAYING without and with the ball in sight), and checks that the held-out seeds of the seed registry\n"
-    "CONFIG/Learning/seeds.cfg are disjoint from the used ones. Anything wrong in the configuration gives\n"
-    "exit code 2 with file:line messages.\n";
+    "CONFIG/Learning/seeds.cfg are disjoint from the used ones. It then plays 10 s of a match of the\n"
+    "scenario against itself, takes a whole-match snapshot and plays the copy and the match side by side\n"
+    "for 30 behaviour frames: a module, card or skill whose copy does not keep its state is named (exit 1;\n"
+    "Docs/Snapshots.md). Anything wrong in the configuration gives exit code 2 with file:line messages.\n";
+
+  /** A match of the scenario against itself, 10 s into it, checked against its own snapshot. */
+  void checkSnapshots(const std::string& config, const std::string& scenario)
+  {
+    MatchSetup setup;
+    setup.scene = config + "/Scenes/Game5vs5.ros2";
+    setup.configDirectory = config;
+    setup.scenarios = {scenario, scenario};
+    setup.startPlaying = true;
+    Match match(setup);
+    while(match.state().time < 10000 && match.step())
+      continue;
+    MatchSnapshots::verify(match, 30);
+    std::cout << "snapshots: a copy of a " << scenario << " match played 30 frames as the match did\n";
+  }
 
   /**
    * Plays frames in one game state and prints the cards played and the motion requested.
@@ -108,6 +126,7 @@ namespace
     if(!heldOutUsed.empty())
       throw std::runtime_error(seedsFile + ": " + heldOutUsed);
     std::cout << "seed registry: the held-out seeds " << seeds.heldOutRange() << " are disjoint from the used ones\n";
+    checkSnapshots(config, settings.scenario);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "self-check passed (" << static_cast<int>(ms) << " ms)\n";
     return CommandLine::done;
@@ -122,6 +141,11 @@ namespace
       try
       {
         return run(*config);
+      }
+      catch(const SnapshotMismatch& error) // code, not configuration
+      {
+        std::cerr << "mcsda selfcheck: " << error.what() << "\n";
+        return CommandLine::failed;
       }
       catch(const std::exception& error) // whatever is wrong in the configuration
       {

@@ -11,6 +11,7 @@
 #include "Unit/CommandTestSupport.h"
 #include "Unit/Learning/SyntheticSamples.h"
 #include "Learning/Dataset/DefenderDataset.h"
+#include "Platform/File.h"
 #include "Simulation/Match/Match.h"
 #include "Simulation/Match/MatchRecorder.h"
 #include <gtest/gtest.h>
@@ -59,6 +60,22 @@ TEST(CommandJsonTest, Scenarios)
 TEST(CommandJsonTest, Seeds)
 {
   expectJson("seeds", {"--config", config}, "seeds");
+}
+
+TEST(CommandJsonTest, Starts)
+{
+  const TemporaryFolder folder;
+  expectJson("starts", {"--config", config, "--count", "3", "--csv", folder.path("starts.csv"), "--quiet"}, "starts");
+  std::string csv;
+  ASSERT_TRUE(File::readText(folder.path("starts.csv"), csv));
+  EXPECT_EQ(csv.rfind("start,iteration,playingTime,ballX,ballY,scoreDifference\n", 0), 0u) << csv;
+  EXPECT_NE(csv.find("\nwarmUp,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nsnapshotBank,3,"), std::string::npos) << csv;
+}
+
+TEST(CommandJsonTest, Backends)
+{
+  expectJson("backends", {"--config", config, "--iterations", "1"}, "backends");
 }
 
 TEST(CommandJsonTest, PolicyInfoWithADataset)
