@@ -25,9 +25,8 @@ Match::Match(const MatchSetup& setup, const SimModel& model) : matchSetup(setup)
   init(model);
 }
 
-Match::Match(const Match& other) :
-  matchSetup(other.matchSetup), sharedModel(other.sharedModel), world(other.world), communication(std::make_unique<SimulatedTeamCommunication>(*other.communication)),
-  stats(other.stats), ballHistory(other.ballHistory), stepEvents(other.stepEvents), frameCount(other.frameCount), thought(other.thought)
+Match::Match(const Match& other) : matchSetup(other.matchSetup), sharedModel(other.sharedModel), world(other.world), communication(std::make_unique<SimulatedTeamCommunication>(*other.communication)),
+                                   stats(other.stats), ballHistory(other.ballHistory), stepEvents(other.stepEvents), frameCount(other.frameCount), thought(other.thought)
 {
   robots.reserve(other.robots.size());
   for(const std::unique_ptr<SimulatedRobot>& robot : other.robots)

@@ -34,9 +34,8 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
   bindRepresentations();
 }
 
-SimulatedRobot::SimulatedRobot(const SimulatedRobot& other) :
-  index(other.index), robotProcess(std::make_unique<RobotProcess>(*other.robotProcess)), perception(other.perception), gameController(other.gameController),
-  frameSeconds(other.frameSeconds), odometryOrigin(other.odometryOrigin)
+SimulatedRobot::SimulatedRobot(const SimulatedRobot& other) : index(other.index), robotProcess(std::make_unique<RobotProcess>(*other.robotProcess)), perception(other.perception), gameController(other.gameController),
+                                                              frameSeconds(other.frameSeconds), odometryOrigin(other.odometryOrigin)
 {
   bindRepresentations();
 }

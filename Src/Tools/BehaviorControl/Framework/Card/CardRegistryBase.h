@@ -60,8 +60,7 @@ private:
 
 protected:
   /** Host extension (whole-match snapshots): the frame counters copied, no cards yet (see copyCards), an id of its own. */
-  CardRegistryBase(const CardRegistryBase& other) :
-    id(nextId()), currentFrameTime(other.currentFrameTime), frame(other.frame), activations(other.activations), depth(other.depth)
+  CardRegistryBase(const CardRegistryBase& other) : id(nextId()), currentFrameTime(other.currentFrameTime), frame(other.frame), activations(other.activations), depth(other.depth)
   {}
 
   /** Creates the cards (to be called by the derived registry once it is current). */
