@@ -9,14 +9,10 @@
 #include "CommandLine.h"
 #include "CommonOptions.h"
 #include "IntervalOutput.h"
+#include "PolicyStudyInputs.h"
 #include "Results.h"
-#include "Scenarios.h"
-#include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/BackendComparison.h"
-#include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/Rollouts/RolloutBackend.h"
-#include "Simulation/Scene/SceneLoader.h"
-#include "Tools/Messages.h"
 #include <iostream>
 #include <memory>
 
@@ -31,23 +27,14 @@ namespace
 
   int run(const Options& options)
   {
-    const std::string configDirectory = CommonOptions::configDirectory(options.config);
-    const std::string parametersFile = options.parameters.empty() ? configDirectory + "/Learning/mcsda.cfg" : options.parameters;
-    MCSDAParameters parameters;
-    if(!readMCSDAParameters(configDirectory, parametersFile, parameters))
-    {
-      std::cerr << Messages::unreadable(parametersFile) << "\n";
+    PolicyStudyInputs inputs;
+    if(!inputs.read("mcsda backends", options.config, options.parameters, options.policy))
       return CommandLine::badInput;
-    }
-    const std::string unknown = Scenarios::unknown(configDirectory, {parameters.learnerScenario, parameters.opponentScenario});
-    if(!unknown.empty())
-    {
-      std::cerr << "mcsda backends: " << unknown << "\n";
-      return CommandLine::badInput;
-    }
-    const std::string policyFile = options.policy.empty() ? configDirectory + "/Policies/mcsdaImitation.cfg" : options.policy;
-    const DefenderPolicy policy = PolicyFile::read(policyFile);
-    const SimModel model = SimModel::build(SceneLoader::load(configDirectory + "/Scenes/Game5vs5.ros2"), configDirectory);
+    const std::string& configDirectory = inputs.configDirectory;
+    MCSDAParameters& parameters = inputs.parameters;
+    const std::string& policyFile = inputs.policyFile;
+    const DefenderPolicy& policy = inputs.policy;
+    const SimModel& model = *inputs.model;
 
     std::vector<std::string> backends = {options.reference};
     for(const std::string& name : RolloutBackends::names())
@@ -85,9 +72,7 @@ namespace
                                "the random streams of mcsda.cfg and the training), and how often each label agrees with the\n"
                                "reference back-end's (default fullMatch, in which every robot keeps thinking), with its 95 %\n"
                                "interval; and the wall time per rollout (Docs/MCSDA.md, \"The back-ends compared\").\n");
-    CommonOptions::addConfig(app, options->config);
-    app.add_option("--parameters", options->parameters, "the training parameters (default CONFIG/Learning/mcsda.cfg)")->type_name("FILE");
-    app.add_option("--policy", options->policy, "the learner's policy (default CONFIG/Policies/mcsdaImitation.cfg)")->type_name("FILE");
+    PolicyStudyInputs::addOptions(app, options->config, options->parameters, options->policy);
     app.add_option("--iterations", options->iterations, "N, the roll-ins whose states are labelled")->check(CommonOptions::range(1, 100000))->capture_default_str()->type_name("N");
     app.add_option("--reference", options->reference, "the back-end the others are compared with")
       ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, "a rollout back-end (" + RolloutBackends::listed() + ")"))

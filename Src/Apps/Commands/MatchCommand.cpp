@@ -157,6 +157,13 @@ namespace
       }
     }
 
+    /** Call before every step (the searcher may need the match as it was before a decision). */
+    void beforeStep(const Match& match)
+    {
+      if(searcher)
+        searcher->beforeStep(match);
+    }
+
     /** Records what the last step did. */
     void afterStep(Match& match)
     {
@@ -241,6 +248,7 @@ namespace
     if(policies[0] || policies[1])
     {
       // The scenarios' policies decide in the first frame (before play); the given ones from then on.
+      outputs->beforeStep(match);
       goesOn = match.step();
       outputs->afterStep(match);
       installPolicies(match, policies);
@@ -249,6 +257,7 @@ namespace
     unsigned nextProgress = 0;
     while(goesOn && !interruption.requested())
     {
+      outputs->beforeStep(match);
       goesOn = match.step();
       outputs->afterStep(match);
       if(match.state().time >= nextProgress)

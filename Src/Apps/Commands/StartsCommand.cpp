@@ -9,14 +9,10 @@
 #include "CommandLine.h"
 #include "CommonOptions.h"
 #include "IntervalOutput.h"
+#include "PolicyStudyInputs.h"
 #include "Results.h"
-#include "Scenarios.h"
-#include "Learning/Policy/PolicyFile.h"
-#include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/RollInStarts.h"
 #include "Platform/File.h"
-#include "Simulation/Scene/SceneLoader.h"
-#include "Tools/Messages.h"
 #include <iostream>
 #include <memory>
 
@@ -34,23 +30,14 @@ namespace
 
   int run(const Options& options)
   {
-    const std::string configDirectory = CommonOptions::configDirectory(options.config);
-    const std::string parametersFile = options.parameters.empty() ? configDirectory + "/Learning/mcsda.cfg" : options.parameters;
-    MCSDAParameters parameters;
-    if(!readMCSDAParameters(configDirectory, parametersFile, parameters))
-    {
-      std::cerr << Messages::unreadable(parametersFile) << "\n";
+    PolicyStudyInputs inputs;
+    if(!inputs.read("mcsda starts", options.config, options.parameters, options.policy))
       return CommandLine::badInput;
-    }
-    const std::string unknown = Scenarios::unknown(configDirectory, {parameters.learnerScenario, parameters.opponentScenario});
-    if(!unknown.empty())
-    {
-      std::cerr << "mcsda starts: " << unknown << "\n";
-      return CommandLine::badInput;
-    }
-    const std::string policyFile = options.policy.empty() ? configDirectory + "/Policies/mcsdaImitation.cfg" : options.policy;
-    const DefenderPolicy policy = PolicyFile::read(policyFile);
-    const SimModel model = SimModel::build(SceneLoader::load(configDirectory + "/Scenes/Game5vs5.ros2"), configDirectory);
+    const std::string& configDirectory = inputs.configDirectory;
+    MCSDAParameters& parameters = inputs.parameters;
+    const std::string& policyFile = inputs.policyFile;
+    const DefenderPolicy& policy = inputs.policy;
+    const SimModel& model = *inputs.model;
 
     std::string csv = "start,iteration,playingTime,ballX,ballY,scoreDifference\n";
     Results results(options.json);
@@ -94,9 +81,7 @@ namespace
                                "training with the seed, the learner playing one fixed policy, it gives the first labelled\n"
                                "state's playing time, ball position and score difference: means with 95 % intervals, and every\n"
                                "state in a CSV file for histograms (Docs/MCSDA.md, \"Roll-in from a bank of snapshots\").\n");
-    CommonOptions::addConfig(app, options->config);
-    app.add_option("--parameters", options->parameters, "the training parameters (default CONFIG/Learning/mcsda.cfg)")->type_name("FILE");
-    app.add_option("--policy", options->policy, "the learner's policy (default CONFIG/Policies/mcsdaImitation.cfg)")->type_name("FILE");
+    PolicyStudyInputs::addOptions(app, options->config, options->parameters, options->policy);
     app.add_option("--count", options->count, "N, the roll-ins of each kind")->check(CommonOptions::range(2, 100000))->capture_default_str()->type_name("N");
     app.add_option("--csv", options->csv, "every first state: start, iteration, playingTime (ms), ballX, ballY (mm, the learner team's frame), scoreDifference")->type_name("FILE");
     CommonOptions::addSeed(app, options->seed);

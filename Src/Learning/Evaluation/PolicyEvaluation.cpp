@@ -25,7 +25,7 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
   {
     DecisionSearch searcher(match, *search);
     SearchSummary summary;
-    while(match.step())
+    for(searcher.beforeStep(match); match.step(); searcher.beforeStep(match))
       for(const MatchLogSearch& decision : searcher.searchLastStep(match))
         if(decision.robot == learner)
           summary.add(decision);

@@ -16,6 +16,7 @@
 #include "Simulation/Match/Match.h"
 #include "Simulation/Match/MatchLogSearch.h"
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 class DecisionSearch
@@ -23,6 +24,12 @@ class DecisionSearch
 public:
   /** For a match, with the rollout parameters of mcsda.cfg; the rollouts run on `threads` threads. */
   DecisionSearch(const Match& match, const MCSDAParameters& parameters, int threads = 1);
+
+  /**
+   * Call before every Match::step(): for a back-end whose rollouts start from the whole match
+   * (fullMatch), a snapshot of it when an MCSDA defender's decision is due in the step.
+   */
+  void beforeStep(const Match& match);
 
   /** The searches of the decisions made in the match's last step (call after every Match::step()). */
   std::vector<MatchLogSearch> searchLastStep(Match& match);
@@ -32,5 +39,6 @@ private:
   RolloutEvaluator evaluator;
   std::uint64_t seed;
   std::vector<unsigned> lastDecision; /**< Per robot: the time of the decision seen last. */
+  std::shared_ptr<const MatchSnapshot> before; /**< The match before the last step, if beforeStep took one. */
   int searched = 0; /**< Decisions so far: each one's rollouts draw from streams of their own. */
 };

@@ -94,3 +94,36 @@ TEST(DecisionSearchTest, EveryDecisionInPlayingIsSearchedAndTheMatchStaysTheSame
       EXPECT_EQ(repeated[i].actions[a].value, searches[i].actions[a].value) << i;
   }
 }
+
+TEST(DecisionSearchTest, WithFullMatchEveryDecisionIsSearchedFromASnapshotAlikeOnOneAndTwoThreads)
+{
+  MCSDAParameters parameters = TrainingTestSupport::parameters();
+  parameters.simulations = 2;
+  parameters.backend = "fullMatch";
+  const int defender = model().robotIndex(0, model().match.defenderNumber);
+  auto searchFor = [&](int threads) {
+    Match match(setup(), model());
+    DecisionSearch search(match, parameters, threads);
+    std::vector<MatchLogSearch> searches;
+    for(search.beforeStep(match); match.state().time < 4000 && match.step(); search.beforeStep(match))
+      for(const MatchLogSearch& s : search.searchLastStep(match))
+      {
+        EXPECT_EQ(s.robot, defender);
+        for(const MatchLogActionValue& action : s.actions)
+          for(const MatchLogRollout& rollout : action.rollouts)
+            EXPECT_NEAR(rollout.learner[0].x, match.state().robots[defender].pose.translation.x(), 10.f) << "the rollouts start where the defender decided";
+        searches.push_back(s);
+      }
+    return searches;
+  };
+  const std::vector<MatchLogSearch> one = searchFor(1), two = searchFor(2);
+  ASSERT_GE(one.size(), 5u);
+  ASSERT_EQ(two.size(), one.size());
+  for(std::size_t i = 0; i < one.size(); ++i)
+  {
+    EXPECT_EQ(two[i].best, one[i].best);
+    ASSERT_EQ(two[i].actions.size(), one[i].actions.size());
+    for(std::size_t a = 0; a < one[i].actions.size(); ++a)
+      EXPECT_EQ(two[i].actions[a].value, one[i].actions[a].value) << i;
+  }
+}

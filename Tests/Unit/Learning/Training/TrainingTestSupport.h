@@ -9,6 +9,7 @@
 
 #include "Learning/Dataset/DefenderDataset.h"
 #include "Learning/Training/MCSDAParametersFile.h"
+#include "Learning/Training/LearnerPolicy.h"
 #include "Learning/Training/RolloutEvaluator.h"
 #include "Learning/Training/RolloutStart.h"
 #include "Platform/File.h"
@@ -82,13 +83,7 @@ namespace TrainingTestSupport
   /** A policy of one leaf. */
   inline DefenderPolicy constant(DefenderAction::Action action)
   {
-    DefenderPolicyNode leaf;
-    leaf.action = action;
-    DefenderPolicyTree tree;
-    tree.nodes.push_back(leaf);
-    DefenderPolicy policy;
-    policy.trees.push_back(tree);
-    return policy;
+    return singleActionPolicy(action, "");
   }
 
   /**

@@ -16,7 +16,7 @@ FullMatchRollout::FullMatchRollout(const RolloutSettings& settings, const FullMa
 float FullMatchRollout::rollout(const RolloutStart& start, DefenderAction::Action first, const DefenderPolicy& policy, SimRandom& random, RolloutTrace* trace) const
 {
   if(!start.match)
-    throw std::invalid_argument("the rollout back-end fullMatch needs a snapshot of the match before the decision (the roll-in of mcsda train takes them; match --search and evaluate --search do not)");
+    throw std::invalid_argument("the rollout back-end fullMatch needs a snapshot of the match before the decision (mcsda train's roll-in and match or evaluate --search take one; this state has none)");
   const std::unique_ptr<Match> match = start.match->start();
   if(parameters.reseed)
     match->reseed(random);
