@@ -53,6 +53,7 @@ namespace
   struct Summary
   {
     MeanInterval reward, difference;
+    MeanInterval concededDifference; /**< Goals conceded per match, paired with the baseline's match of the seed. */
     double defenderInterceptions = 0.0, teamInterceptions = 0.0;
     int scored = 0, conceded = 0;
     int decisions = 0, followed = 0;
@@ -61,11 +62,12 @@ namespace
   Summary summarise(const std::vector<PolicyMatchResult>& results, const std::vector<PolicyMatchResult>& baseline)
   {
     Summary summary;
-    std::vector<double> rewards, differences;
+    std::vector<double> rewards, differences, conceded;
     for(std::size_t s = 0; s < results.size(); ++s)
     {
       rewards.push_back(results[s].reward);
       differences.push_back(results[s].reward - baseline[s].reward);
+      conceded.push_back(results[s].goalsConceded - baseline[s].goalsConceded);
       summary.defenderInterceptions += results[s].defenderInterceptions / static_cast<double>(results.size());
       summary.teamInterceptions += results[s].teamInterceptions / static_cast<double>(results.size());
       summary.scored += results[s].goalsScored;
@@ -75,6 +77,7 @@ namespace
     }
     summary.reward = PolicyEvaluation::interval(rewards, PolicyEvaluation::rewardBounds);
     summary.difference = PolicyEvaluation::interval(differences, PolicyEvaluation::rewardDifferenceBounds);
+    summary.concededDifference = PolicyEvaluation::interval(conceded);
     return summary;
   }
 
@@ -133,7 +136,8 @@ namespace
       printRow(out, p == 0 ? file + " (baseline)" : file, summary, p == 0, options.search);
       nlohmann::json row = {{"file", file}, {"baseline", p == 0}, {"reward", IntervalOutput::json(summary.reward)}, {"defenderInterceptions", summary.defenderInterceptions},
         {"teamInterceptions", summary.teamInterceptions}, {"goalsScored", summary.scored}, {"goalsConceded", summary.conceded},
-        {"difference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.difference)}};
+        {"difference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.difference)},
+        {"concededDifference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.concededDifference)}};
       if(options.search)
         row["searches"] = {{"decisions", summary.decisions}, {"followed", summary.followed}};
       rows.push_back(row);
@@ -144,7 +148,11 @@ namespace
       const Summary summary = summarise(results[p], results[0]);
       clipped = clipped || summary.reward.clipped || (p > 0 && summary.difference.clipped);
       if(p > 0)
+      {
         out.print("%s: %s\n", options.policies[p - 1].c_str(), IntervalOutput::verdict(summary.difference, "the reward", "difference", "match", "matches").c_str());
+        out.print("%s: goals conceded per match minus the baseline's (paired per seed) %+.2f %s\n", options.policies[p - 1].c_str(), summary.concededDifference.mean,
+          interval(summary.concededDifference, "[%+.2f, %+.2f]").c_str());
+      }
     }
     if(clipped)
       out.print("*: the t-interval passes a bound of the quantity and is clipped to it (reward [%g, %g], difference [%g, %g])\n", PolicyEvaluation::rewardBounds.lowest,

@@ -45,6 +45,7 @@ namespace
     std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parameters, logs, backend, rollInStart, json;
     std::vector<int> save = {0, 100, 200, 300, 400, 500};
     int logEvery = 1, iterations = -1, simulations = -1, horizon = -1, steps = -1, threads = 2;
+    float rewardBall = -1.f, rewardGoalSide = -1.f;
     std::uint64_t seed = 1;
     TrainingInit init = TrainingInit::imitation;
     bool fresh = false, quiet = false;
@@ -75,6 +76,10 @@ namespace
       parameters.backend = options.backend;
     if(!options.rollInStart.empty())
       parameters.rollInStart = options.rollInStart;
+    if(options.rewardBall >= 0.f)
+      parameters.reward.ballProximity = options.rewardBall;
+    if(options.rewardGoalSide >= 0.f)
+      parameters.reward.goalSide = options.rewardGoalSide;
     if(!RolloutBackends::exists(parameters.backend))
     {
       std::cerr << "mcsda train: unknown rollout back-end '" << parameters.backend << "' (there are: " << RolloutBackends::listed() << ")\n";
@@ -328,6 +333,12 @@ namespace
     app.add_option("--roll-in-start", options->rollInStart, "where each roll-in starts: warmUp (its own 0..maxWarmUp ms of play first, the paper) or snapshotBank (a copy of a snapshot from a bank refilled with the current policy every bankRefresh iterations; Docs/MCSDA.md) (default mcsda.cfg's rollInStart)")
       ->check(CLI::IsMember({"warmUp", "snapshotBank"}))
       ->type_name("HOW");
+    app.add_option("--reward-ball", options->rewardBall, "the weight of the paper's reward term, nearness to the ball (default mcsda.cfg's reward.ballProximity, 1)")
+      ->check(CommonOptions::range(0, 100))
+      ->type_name("W");
+    app.add_option("--reward-goal-side", options->rewardGoalSide, "the weight of the goal-side term, nearness to the segment from the ball to the own goal (default mcsda.cfg's reward.goalSide, 0)")
+      ->check(CommonOptions::range(0, 100))
+      ->type_name("W");
     CommonOptions::addSeed(app, options->seed);
     CommonOptions::addThreads(app, options->threads);
     app.add_option("--parameters", options->parameters, "the training parameters (default CONFIG/Learning/mcsda.cfg)")->type_name("FILE");

@@ -11,6 +11,7 @@
 
 #pragma once
 
+#include "DefenderReward.h"
 #include "Tools/BehaviorControl/DefenderMotion.h"
 #include "Tools/Streams/AutoStreamable.h"
 #include <string>
@@ -41,6 +42,7 @@ STREAMABLE(MCSDAParameters,
   (std::string) opponentScenario, /**< The expert team. */
   (float) ballPositionNoise, /**< Every back-end: standard deviation of the learner's ball estimate at a rollout's start, mm. */
   (float) ballVelocityNoise, /**< ... of its velocity, mm/s. */
+  (RewardWeights) reward, /**< The rollouts' reward (DefenderReward.h): the paper's is ballProximity 1, goalSide 0. */
   (std::string) classifier, /**< Retrained every iteration: tree or forest (Docs/MCSDA.md, "Classifiers"). */
   (int) trees, /**< Forest only. */
   (int) maxDepth,

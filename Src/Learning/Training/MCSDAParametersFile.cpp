@@ -44,6 +44,8 @@ namespace
     rules.atLeast("bankRefresh", parameters.bankRefresh, 1);
     rules.nonNegative("ballPositionNoise", parameters.ballPositionNoise);
     rules.nonNegative("ballVelocityNoise", parameters.ballVelocityNoise);
+    rules.nonNegative("reward.ballProximity", parameters.reward.ballProximity);
+    rules.nonNegative("reward.goalSide", parameters.reward.goalSide);
     rules.oneOf("classifier", parameters.classifier, exportableClassifiers());
     rules.atLeast("trees", parameters.trees, 1);
     rules.atLeast("maxDepth", parameters.maxDepth, 1);

@@ -20,6 +20,7 @@ RolloutSettings RolloutEvaluator::settings(const SimModel& model, const MCSDAPar
   settings.ballPositionNoise = parameters.ballPositionNoise;
   settings.ballVelocityNoise = parameters.ballVelocityNoise;
   settings.motion = parameters.motion;
+  settings.reward = parameters.reward;
   return settings;
 }
 

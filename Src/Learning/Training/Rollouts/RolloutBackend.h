@@ -11,6 +11,7 @@
 #pragma once
 
 #include "Learning/Training/RolloutStart.h"
+#include "Learning/Training/DefenderReward.h"
 #include "Learning/Training/RolloutTrace.h"
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Simulation/World/SimModel.h"
@@ -30,6 +31,7 @@ struct RolloutSettings
   float ballPositionNoise = 0.f; /**< Standard deviation of the learner's ball estimate at a rollout's start, mm. */
   float ballVelocityNoise = 0.f; /**< ... of its velocity, mm/s. */
   DefenderMotionParameters motion; /**< The card's motion (feasibility and walk). */
+  RewardWeights reward; /**< The reward's terms (DefenderReward.h). */
 };
 
 class RolloutBackend

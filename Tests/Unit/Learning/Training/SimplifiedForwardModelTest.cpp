@@ -29,6 +29,26 @@ TEST(DefenderRewardTest, OneAtTheBallZeroAtTheFieldDiagonal)
   EXPECT_FLOAT_EQ(defenderReward(Vector2f(0.f, 0.f), Vector2f(3000.f, 4000.f), 10000.f), 0.5f);
 }
 
+TEST(DefenderRewardTest, TheGoalSideTermPaysStandingBetweenBallAndGoal)
+{
+  const Vector2f goal(-4500.f, 0.f), ball(0.f, 0.f);
+  EXPECT_FLOAT_EQ(distanceToSegment(Vector2f(-2000.f, 300.f), ball, goal), 300.f);
+  EXPECT_FLOAT_EQ(distanceToSegment(Vector2f(1000.f, 0.f), ball, goal), 1000.f) << "behind the ball: to its end";
+  EXPECT_FLOAT_EQ(distanceToSegment(Vector2f(3.f, 4.f), ball, ball), 5.f) << "a segment of no length";
+  RewardWeights paper;
+  const Vector2f robot(-2000.f, 300.f);
+  EXPECT_EQ(defenderReward(paper, robot, ball, goal, 10000.f), defenderReward(robot, ball, 10000.f)) << "the paper's weights: Eq. 2, bit for bit";
+  RewardWeights goalSide;
+  goalSide.ballProximity = 0.f;
+  goalSide.goalSide = 1.f;
+  EXPECT_FLOAT_EQ(defenderReward(goalSide, robot, ball, goal, 10000.f), 0.97f);
+  // Between ball and goal beats the same distance from the ball beside it.
+  EXPECT_GT(defenderReward(goalSide, Vector2f(-2000.f, 0.f), ball, goal, 10000.f), defenderReward(goalSide, Vector2f(0.f, 2000.f), ball, goal, 10000.f));
+  RewardWeights both;
+  both.goalSide = 2.f;
+  EXPECT_FLOAT_EQ(defenderReward(both, robot, ball, goal, 10000.f), defenderReward(robot, ball, 10000.f) + 2.f * 0.97f);
+}
+
 TEST(SimplifiedForwardModelTest, TheLearnerWalksAlongItsActionsAxis)
 {
   SimplifiedModelParameters parameters = simplified();

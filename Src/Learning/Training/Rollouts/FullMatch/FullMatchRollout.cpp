@@ -25,6 +25,8 @@ float FullMatchRollout::rollout(const RolloutStart& start, DefenderAction::Actio
   const DefenderAction& decision = learner.get<DefenderAction>("DefenderAction");
   const WorldState& world = match->state();
   const float diagonal = match->model().fieldDiagonal();
+  const Pose2f worldToOwn = SimModel::teamToWorld(start.team).inverse();
+  const Vector2f ownGoal(match->model().field.xPosOwnGroundLine, 0.f);
 
   // The decision's frame, with a policy that chooses the evaluated action.
   installed = singleActionPolicy(first, "the evaluated action");
@@ -42,7 +44,7 @@ float FullMatchRollout::rollout(const RolloutStart& start, DefenderAction::Actio
     const unsigned stepEnd = decided + static_cast<unsigned>((h + 1) * settings.decisionPeriod);
     while(world.time < stepEnd && match->step())
       continue;
-    value += defenderReward(world.robots[start.learner].pose.translation, world.ball.position, diagonal);
+    value += defenderReward(settings.reward, worldToOwn * world.robots[start.learner].pose.translation, worldToOwn * world.ball.position, ownGoal, diagonal);
     if(trace)
       trace->add(world.robots[start.learner].pose.translation, world.ball.position);
   }

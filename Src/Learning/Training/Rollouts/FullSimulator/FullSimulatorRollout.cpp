@@ -46,6 +46,8 @@ float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::A
   world.ball.position += Vector2f(random.normal(settings.ballPositionNoise), random.normal(settings.ballPositionNoise));
   world.ball.velocity += Vector2f(random.normal(settings.ballVelocityNoise), random.normal(settings.ballVelocityNoise));
   const float diagonal = model.fieldDiagonal();
+  const Pose2f worldToOwn = SimModel::teamToWorld(start.team).inverse();
+  const Vector2f ownGoal(model.field.xPosOwnGroundLine, 0.f);
   const unsigned frame = 1000u / static_cast<unsigned>(model.match.behaviorRate);
   float value = 0.f;
   if(trace)
@@ -68,7 +70,7 @@ float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::A
       }
       SimWorld::step(model, world);
     }
-    value += defenderReward(world.robots[start.learner].pose.translation, world.ball.position, diagonal);
+    value += defenderReward(settings.reward, worldToOwn * world.robots[start.learner].pose.translation, worldToOwn * world.ball.position, ownGoal, diagonal);
     if(trace)
       trace->add(world.robots[start.learner].pose.translation, world.ball.position);
   }

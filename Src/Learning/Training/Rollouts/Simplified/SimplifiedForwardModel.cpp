@@ -124,7 +124,7 @@ float SimplifiedForwardModel::rollout(const RolloutStart& start, DefenderAction:
   for(int h = 0; h < settings.horizon; ++h)
   {
     step(state, h == 0 ? first : policy.decide(features(state)), random);
-    value += defenderReward(state.learner, state.ball, diagonal);
+    value += defenderReward(settings.reward, state.learner, state.ball, ownGoal, diagonal);
     if(trace)
       trace->add(ownToWorld * state.learner, ownToWorld * state.ball);
   }
