@@ -16,6 +16,7 @@
 #include "Learning/Evaluation/PolicyEvaluation.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDAParametersFile.h"
+#include "Simulation/Match/MatchStatistics.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include <algorithm>
 #include <chrono>
@@ -54,7 +55,7 @@ namespace
   {
     MeanInterval reward, difference;
     MeanInterval concededDifference; /**< Goals conceded per match, paired with the baseline's match of the seed. */
-    double defenderInterceptions = 0.0, teamInterceptions = 0.0;
+    double defenderInterceptions = 0.0, teamInterceptions = 0.0, goalSideShare = 0.0, ballGoalDistance = 0.0;
     int scored = 0, conceded = 0;
     int decisions = 0, followed = 0;
   };
@@ -70,6 +71,8 @@ namespace
       conceded.push_back(results[s].goalsConceded - baseline[s].goalsConceded);
       summary.defenderInterceptions += results[s].defenderInterceptions / static_cast<double>(results.size());
       summary.teamInterceptions += results[s].teamInterceptions / static_cast<double>(results.size());
+      summary.goalSideShare += results[s].goalSideShare / static_cast<double>(results.size());
+      summary.ballGoalDistance += results[s].ballGoalDistance / static_cast<double>(results.size());
       summary.scored += results[s].goalsScored;
       summary.conceded += results[s].goalsConceded;
       summary.decisions += results[s].decisions;
@@ -137,12 +140,19 @@ namespace
       nlohmann::json row = {{"file", file}, {"baseline", p == 0}, {"reward", IntervalOutput::json(summary.reward)}, {"defenderInterceptions", summary.defenderInterceptions},
         {"teamInterceptions", summary.teamInterceptions}, {"goalsScored", summary.scored}, {"goalsConceded", summary.conceded},
         {"difference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.difference)},
-        {"concededDifference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.concededDifference)}};
+        {"concededDifference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.concededDifference)}, {"goalSideShare", summary.goalSideShare},
+        {"ballGoalDistance", summary.ballGoalDistance}};
       if(options.search)
         row["searches"] = {{"decisions", summary.decisions}, {"followed", summary.followed}};
       rows.push_back(row);
     }
     bool clipped = false;
+    for(std::size_t p = 0; p < policies.size(); ++p)
+    {
+      const Summary where = summarise(results[p], results[0]);
+      out.print("%s: goal-side of the ball %.1f %% of the time (within %.0f mm of the segment from the ball to its goal), %.0f mm from it on average\n",
+        p == 0 ? baselineFile.c_str() : options.policies[p - 1].c_str(), 100.0 * where.goalSideShare, MatchStatistics::goalSideWidth, where.ballGoalDistance);
+    }
     for(std::size_t p = 0; p < policies.size(); ++p)
     {
       const Summary summary = summarise(results[p], results[0]);

@@ -37,6 +37,8 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
   const MatchStatistics& stats = match.statistics();
   result.seed = setup.seed;
   result.reward = stats.players()[learner].averageReward();
+  result.goalSideShare = stats.players()[learner].goalSideShare();
+  result.ballGoalDistance = stats.players()[learner].averageBallGoalDistance();
   result.defenderInterceptions = stats.players()[learner].interceptions;
   result.teamInterceptions = stats.teams()[0].interceptions;
   result.goalsScored = stats.teams()[0].goals;

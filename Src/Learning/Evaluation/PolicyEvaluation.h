@@ -27,6 +27,8 @@ struct PolicyMatchResult
   int teamInterceptions = 0;
   int goalsScored = 0;
   int goalsConceded = 0;
+  double goalSideShare = 0.0; /**< The learner defender's share of time goal-side of the ball (PlayerStatistics::goalSideShare). */
+  double ballGoalDistance = 0.0; /**< Its mean distance to the segment from the ball to its goal, mm. */
   int decisions = 0; /**< The learner's decisions searched (only with search parameters). */
   int followed = 0; /**< Of them, those in which it chose the search's best action. */
 };

@@ -11,8 +11,8 @@
 #pragma once
 
 #include "Tools/Math/Eigen.h"
+#include "Tools/Math/Geometry.h"
 #include "Tools/Streams/AutoStreamable.h"
-#include <algorithm>
 
 STREAMABLE(RewardWeights,
 {,
@@ -26,20 +26,11 @@ inline float defenderReward(const Vector2f& robot, const Vector2f& ball, float f
   return (fieldDiagonal - (robot - ball).norm()) / fieldDiagonal;
 }
 
-/** The distance of a point to the segment from a to b. */
-inline float distanceToSegment(const Vector2f& point, const Vector2f& a, const Vector2f& b)
-{
-  const Vector2f ab = b - a;
-  const float length2 = ab.squaredNorm();
-  const float t = length2 > 0.f ? std::clamp((point - a).dot(ab) / length2, 0.f, 1.f) : 0.f;
-  return (point - (a + t * ab)).norm();
-}
-
 /** The weighted reward; positions in the learner's own field frame, ownGoal the centre of its goal line. */
 inline float defenderReward(const RewardWeights& weights, const Vector2f& robot, const Vector2f& ball, const Vector2f& ownGoal, float fieldDiagonal)
 {
   float reward = weights.ballProximity == 1.f ? defenderReward(robot, ball, fieldDiagonal) : weights.ballProximity * defenderReward(robot, ball, fieldDiagonal);
   if(weights.goalSide != 0.f)
-    reward += weights.goalSide * (fieldDiagonal - distanceToSegment(robot, ball, ownGoal)) / fieldDiagonal;
+    reward += weights.goalSide * (fieldDiagonal - Geometry::getDistanceToEdge(Geometry::Line(ball, ownGoal - ball), robot)) / fieldDiagonal;
   return reward;
 }

@@ -43,14 +43,15 @@ std::string MatchReport::table(const Match& match)
     std::snprintf(line, sizeof(line), "%-20s %5d  %5d  %9.1f%%  %7d  %13d\n", name.c_str(), t.goals, t.shots, 100.0 * t.possession / playing, t.touches, t.interceptions);
     out << line;
   }
-  out << "\nplayer      goals  shots  kicks  touches  interceptions  falls  penalties  reward\n";
+  out << "\nplayer      goals  shots  kicks  touches  interceptions  falls  penalties  reward  goal-side\n";
   for(std::size_t i = 0; i < stats.players().size(); ++i)
   {
     const PlayerStatistics& p = stats.players()[i];
     const std::string reward = p.rewardSamples ? format("%.3f", p.averageReward()) : std::string("-");
-    char line[160];
-    std::snprintf(line, sizeof(line), "%-10s %6d %6d %6d %8d %14d %6d %10d  %6s%s\n", model.robots[i].name.c_str(), p.goals, p.shots, p.kicks, p.touches, p.interceptions, p.falls,
-      p.penalties, reward.c_str(), p.number == model.match.defenderNumber ? "  (defender)" : "");
+    const std::string goalSide = p.rewardSamples ? format("%.2f", p.goalSideShare()) : std::string("-");
+    char line[180];
+    std::snprintf(line, sizeof(line), "%-10s %6d %6d %6d %8d %14d %6d %10d  %6s  %9s%s\n", model.robots[i].name.c_str(), p.goals, p.shots, p.kicks, p.touches, p.interceptions, p.falls,
+      p.penalties, reward.c_str(), goalSide.c_str(), p.number == model.match.defenderNumber ? "  (defender)" : "");
     out << line;
   }
   return out.str();
@@ -76,5 +77,7 @@ nlohmann::json MatchReport::json(const PlayerStatistics& player, const std::stri
 {
   return {{"name", name}, {"team", player.team}, {"number", player.number}, {"goals", player.goals}, {"shots", player.shots}, {"kicks", player.kicks}, {"touches", player.touches},
     {"interceptions", player.interceptions}, {"falls", player.falls}, {"penalties", player.penalties},
-    {"reward", player.rewardSamples ? nlohmann::json(player.averageReward()) : nlohmann::json(nullptr)}, {"rewardSamples", player.rewardSamples}};
+    {"reward", player.rewardSamples ? nlohmann::json(player.averageReward()) : nlohmann::json(nullptr)}, {"rewardSamples", player.rewardSamples},
+    {"goalSideShare", player.rewardSamples ? nlohmann::json(player.goalSideShare()) : nlohmann::json(nullptr)},
+    {"ballGoalDistance", player.rewardSamples ? nlohmann::json(player.averageBallGoalDistance()) : nlohmann::json(nullptr)}};
 }

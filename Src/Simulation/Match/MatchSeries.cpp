@@ -122,11 +122,11 @@ std::string MatchSeries::table(const MatchSetup& setup, const std::vector<MatchR
     results.size(), setup.scenarios[0].c_str(), setup.scenarios[1].c_str(), goals[0], goals[1], wins[0], wins[1], draws, draws == 1 ? "" : "s", farthest <= 1.f ? "yes" : "NO", farthest,
     penalties, penalties == 1 ? "y" : "ies", falls, falls == 1 ? "" : "s");
   out << line;
-  out << "\nplayer      matches with a touch   touches   kicks   goals   interceptions   reward\n";
+  out << "\nplayer      matches with a touch   touches   kicks   goals   interceptions   reward   goal-side\n";
   const std::size_t players = results.front().players.size();
   for(std::size_t p = 0; p < players; ++p)
   {
-    int touched = 0, touches = 0, kicks = 0, playerGoals = 0, interceptions = 0, samples = 0;
+    int touched = 0, touches = 0, kicks = 0, playerGoals = 0, interceptions = 0, samples = 0, goalSide = 0;
     double reward = 0.0;
     for(const MatchResult& r : results)
     {
@@ -138,10 +138,12 @@ std::string MatchSeries::table(const MatchSetup& setup, const std::vector<MatchR
       interceptions += s.interceptions;
       reward += s.rewardSum;
       samples += s.rewardSamples;
+      goalSide += s.goalSideSamples;
     }
     const std::string average = samples ? std::to_string(reward / samples).substr(0, 5) : std::string("-");
-    std::snprintf(line, sizeof(line), "%-10s %10d of %-3zu %13d %7d %7d %15d %8s\n", results.front().names[p].c_str(), touched, results.size(), touches, kicks, playerGoals, interceptions,
-      average.c_str());
+    const std::string share = samples ? std::to_string(static_cast<double>(goalSide) / samples).substr(0, 4) : std::string("-");
+    std::snprintf(line, sizeof(line), "%-10s %10d of %-3zu %13d %7d %7d %15d %8s %11s\n", results.front().names[p].c_str(), touched, results.size(), touches, kicks, playerGoals, interceptions,
+      average.c_str(), share.c_str());
     out << line;
   }
   return out.str();

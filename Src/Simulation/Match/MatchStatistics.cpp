@@ -3,6 +3,7 @@
  */
 
 #include "MatchStatistics.h"
+#include "Tools/Math/Geometry.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include <cmath>
 
@@ -96,8 +97,13 @@ void MatchStatistics::addStep(const SimModel& model, const WorldState& state)
   for(int i = 0; i < state.robotCount; ++i)
     if(model.robots[i].number == model.match.defenderNumber && state.robots[i].phase != SimRobotState::offField)
     {
-      const float distance = (state.robots[i].pose.translation - state.ball.position).norm();
+      const Vector2f& robot = state.robots[i].pose.translation;
+      const float distance = (robot - state.ball.position).norm();
       playerStats[i].rewardSum += (diagonal - distance) / diagonal;
       ++playerStats[i].rewardSamples;
+      const Vector2f ownGoal = SimModel::teamToWorld(model.robots[i].team) * Vector2f(model.field.xPosOwnGroundLine, 0.f);
+      const float toBallGoalSegment = Geometry::getDistanceToEdge(Geometry::Line(state.ball.position, ownGoal - state.ball.position), robot);
+      playerStats[i].ballGoalDistanceSum += toBallGoalSegment;
+      playerStats[i].goalSideSamples += toBallGoalSegment <= goalSideWidth;
     }
 }

@@ -31,8 +31,13 @@ struct PlayerStatistics
   int penalties = 0;
   double rewardSum = 0.0;
   int rewardSamples = 0;
+  int goalSideSamples = 0; /**< Defenders, of the reward samples: those in which it was goal-side of the ball. */
+  double ballGoalDistanceSum = 0.0; /**< Defenders: the sum over the reward samples of its distance to the segment from the ball to its own goal, mm. */
 
   double averageReward() const { return rewardSamples ? rewardSum / rewardSamples : 0.0; }
+  /** The share of the reward samples in which the defender was within goalSideWidth of the segment from the ball to its own goal's centre. */
+  double goalSideShare() const { return rewardSamples ? static_cast<double>(goalSideSamples) / rewardSamples : 0.0; }
+  double averageBallGoalDistance() const { return rewardSamples ? ballGoalDistanceSum / rewardSamples : 0.0; }
 };
 
 struct TeamStatistics
@@ -58,6 +63,9 @@ public:
   const std::array<TeamStatistics, 2>& teams() const { return teamStats; }
   const std::vector<PlayerStatistics>& players() const { return playerStats; }
   unsigned playingTime() const { return playing; }
+
+  /** A defender within this distance of the segment from the ball to the centre of its own goal is goal-side of the ball, mm. */
+  static constexpr float goalSideWidth = 500.f;
 
   /** Whether a kick from `from` with `velocity` (world) is a shot by team (see above). */
   static bool isShot(const SimModel& model, int team, const Vector2f& from, const Vector2f& velocity);

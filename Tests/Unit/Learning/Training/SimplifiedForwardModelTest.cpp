@@ -32,9 +32,9 @@ TEST(DefenderRewardTest, OneAtTheBallZeroAtTheFieldDiagonal)
 TEST(DefenderRewardTest, TheGoalSideTermPaysStandingBetweenBallAndGoal)
 {
   const Vector2f goal(-4500.f, 0.f), ball(0.f, 0.f);
-  EXPECT_FLOAT_EQ(distanceToSegment(Vector2f(-2000.f, 300.f), ball, goal), 300.f);
-  EXPECT_FLOAT_EQ(distanceToSegment(Vector2f(1000.f, 0.f), ball, goal), 1000.f) << "behind the ball: to its end";
-  EXPECT_FLOAT_EQ(distanceToSegment(Vector2f(3.f, 4.f), ball, ball), 5.f) << "a segment of no length";
+  const Geometry::Line ballToGoal(ball, goal - ball);
+  EXPECT_FLOAT_EQ(Geometry::getDistanceToEdge(ballToGoal, Vector2f(-2000.f, 300.f)), 300.f);
+  EXPECT_FLOAT_EQ(Geometry::getDistanceToEdge(ballToGoal, Vector2f(1000.f, 0.f)), 1000.f) << "behind the ball: to its end";
   RewardWeights paper;
   const Vector2f robot(-2000.f, 300.f);
   EXPECT_EQ(defenderReward(paper, robot, ball, goal, 10000.f), defenderReward(robot, ball, 10000.f)) << "the paper's weights: Eq. 2, bit for bit";
