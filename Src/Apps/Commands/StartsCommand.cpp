@@ -26,7 +26,7 @@ namespace
     bool quiet = false;
   };
 
-  const char* const ways[] = {"warmUp", "snapshotBank"};
+  const char* const ways[] = {RollInStarts::warmUp, RollInStarts::snapshotBank};
 
   int run(const Options& options)
   {

@@ -331,7 +331,7 @@ namespace
       ->check(CommonOptions::accepts([](const std::string& name) { return RolloutBackends::exists(name); }, "a rollout back-end (" + RolloutBackends::listed() + ")"))
       ->type_name("NAME");
     app.add_option("--roll-in-start", options->rollInStart, "where each roll-in starts: warmUp (its own 0..maxWarmUp ms of play first, the paper) or snapshotBank (a copy of a snapshot from a bank refilled with the current policy every bankRefresh iterations; Docs/MCSDA.md) (default mcsda.cfg's rollInStart)")
-      ->check(CLI::IsMember({"warmUp", "snapshotBank"}))
+      ->check(CLI::IsMember({std::string(RollInStarts::warmUp), std::string(RollInStarts::snapshotBank)}))
       ->type_name("HOW");
     app.add_option("--reward-ball", options->rewardBall, "the weight of the paper's reward term, nearness to the ball (default mcsda.cfg's reward.ballProximity, 1)")
       ->check(CommonOptions::range(0, 100))

@@ -16,6 +16,13 @@
 #include "Tools/Streams/AutoStreamable.h"
 #include <string>
 
+/** The values of rollInStart. */
+namespace RollInStarts
+{
+  constexpr const char* warmUp = "warmUp"; /**< Each roll-in plays its own warm-up (the paper). */
+  constexpr const char* snapshotBank = "snapshotBank"; /**< Each roll-in starts from a copy of a snapshot of the bank (SnapshotBank.h). */
+}
+
 STREAMABLE(MCSDAParameters,
 {
   /** From defenderActionProvider.cfg: the length of a step, ms (the defender's decision period). */

@@ -38,7 +38,7 @@ namespace
     rules.oneOf("backend", parameters.backend, RolloutBackends::names());
     rules.within("maxWarmUp", parameters.maxWarmUp, 0, SimParameterRules::maxDuration);
     rules.within("maxRollInTime", parameters.maxRollInTime, 1, SimParameterRules::maxDuration);
-    rules.oneOf("rollInStart", parameters.rollInStart, {"warmUp", "snapshotBank"});
+    rules.oneOf("rollInStart", parameters.rollInStart, {RollInStarts::warmUp, RollInStarts::snapshotBank});
     rules.atLeast("bankSize", parameters.bankSize, 1);
     rules.atLeast("bankMatches", parameters.bankMatches, 1);
     rules.atLeast("bankRefresh", parameters.bankRefresh, 1);

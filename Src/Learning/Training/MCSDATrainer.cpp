@@ -135,7 +135,7 @@ void MCSDATrainer::iterate(const RollInLog* log)
     MatchLogPaths::record(header, log->scene, match->setup().configDirectory);
     recorder = std::make_unique<MatchRecorder>(log->path, header, *match);
   }
-  states = bankFill >= 0 ? rollIn.playFrom(state.policy, *match, recorder.get()) : rollIn.play(state.policy, state.seed, iteration, *match, recorder.get());
+  states = fromBank() ? rollIn.playFrom(state.policy, *match, recorder.get()) : rollIn.play(state.policy, state.seed, iteration, *match, recorder.get());
   const auto rolledIn = std::chrono::steady_clock::now();
   values = evaluator.evaluate(states, state.policy, state.seed, iteration, recorder != nullptr);
   const auto evaluated = std::chrono::steady_clock::now();
@@ -170,16 +170,9 @@ void MCSDATrainer::iterate(const RollInLog* log)
 
 std::unique_ptr<Match> MCSDATrainer::rollInMatch(int iteration)
 {
-  if(parameters.rollInStart == "snapshotBank")
-  {
-    const int fill = (iteration - 1) / std::max(1, parameters.bankRefresh);
-    if(fill != bankFill)
-    {
-      bank.fill(policyOfIteration(fill * std::max(1, parameters.bankRefresh)), state.seed, fill, threads);
-      bankFill = fill;
-    }
-    return bank.draw(state.seed, iteration);
-  }
+  if(fromBank())
+    return bank.start(
+      state.seed, iteration, [this](int k) { return policyOfIteration(k); }, threads);
   std::unique_ptr<Match> match = nextMatchIteration == iteration ? nextMatch.get() : rollIn.prepare(state.seed, iteration);
   // The next iteration's match does not depend on this iteration's policy: build it meanwhile.
   nextMatch = std::async(std::launch::async, [this, seed = state.seed, iteration] { return rollIn.prepare(seed, iteration + 1); });

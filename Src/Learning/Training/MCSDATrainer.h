@@ -108,6 +108,8 @@ private:
   /** The match an iteration's roll-in plays: from the bank of snapshots (filled first if due), or a new one to warm up. */
   std::unique_ptr<Match> rollInMatch(int iteration);
 
+  bool fromBank() const { return parameters.rollInStart == RollInStarts::snapshotBank; }
+
   const SimModel& model;
   MCSDAParameters parameters;
   TrainingInit initialisation;
@@ -116,7 +118,6 @@ private:
   RolloutEvaluator evaluator;
   int threads;
   SnapshotBank bank;
-  int bankFill = -1; /**< The number of the bank's fill (SnapshotBank::fill), -1 before the first. */
   TrainerCheckpoint state;
   std::vector<RolloutStart> states;
   std::vector<ActionValues> values;

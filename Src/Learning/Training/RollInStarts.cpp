@@ -31,14 +31,13 @@ std::vector<RollInStartSample> RollInStarts::sample(const SimModel& model, const
   oneState.rollInSteps = 1;
   const RollIn rollIn(model, configDirectory, oneState);
   std::vector<std::optional<RollInStartSample>> samples(static_cast<std::size_t>(std::max(0, count)));
-  if(parameters.rollInStart == "snapshotBank")
+  if(parameters.rollInStart == snapshotBank)
   {
     SnapshotBank bank(rollIn, oneState);
     for(int iteration = 1; iteration <= count; ++iteration)
     {
-      if(bank.fillsBefore(iteration))
-        bank.fill(policy, seed, (iteration - 1) / std::max(1, parameters.bankRefresh), threads);
-      const std::unique_ptr<Match> match = bank.draw(seed, iteration);
+      const std::unique_ptr<Match> match = bank.start(
+        seed, iteration, [&](int) { return policy; }, threads);
       samples[iteration - 1] = first(rollIn.playFrom(policy, *match), iteration);
     }
   }

@@ -30,10 +30,20 @@ void SnapshotBank::fill(const DefenderPolicy& policy, std::uint64_t seed, int fi
       taken[m].push_back(std::make_shared<const MatchSnapshot>(*match));
     }
   });
+  filled = fill;
   bank.clear();
   for(auto& snapshots : taken)
     for(auto& snapshot : snapshots)
       bank.push_back(std::move(snapshot));
+}
+
+std::unique_ptr<Match> SnapshotBank::start(std::uint64_t seed, int iteration, const std::function<DefenderPolicy(int iteration)>& policyAt, int threads)
+{
+  const int refresh = std::max(1, parameters.bankRefresh);
+  const int due = (iteration - 1) / refresh;
+  if(due != filled)
+    fill(policyAt(due * refresh), seed, due, threads);
+  return draw(seed, iteration);
 }
 
 std::unique_ptr<Match> SnapshotBank::draw(std::uint64_t seed, int iteration) const

@@ -19,6 +19,7 @@
 #include "Representations/BehaviorControl/DefenderPolicy.h"
 #include "Simulation/Match/MatchSnapshot.h"
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -27,8 +28,12 @@ class SnapshotBank
 public:
   SnapshotBank(const RollIn& rollIn, const MCSDAParameters& parameters) : rollIn(rollIn), parameters(parameters) {}
 
-  /** Whether iteration `iteration` (1, 2, ...) fills the bank before its roll-in. */
-  bool fillsBefore(int iteration) const { return (iteration - 1) % parameters.bankRefresh == 0; }
+  /**
+   * The match iteration `iteration`'s roll-in starts from: the bank filled first if this iteration
+   * is due a fill (fill f before iteration 1 + f * bankRefresh, with policyAt(f * bankRefresh), the
+   * policy after that iteration), then a reseeded copy of the snapshot drawn for it.
+   */
+  std::unique_ptr<Match> start(std::uint64_t seed, int iteration, const std::function<DefenderPolicy(int iteration)>& policyAt, int threads);
 
   /** Fills the bank anew: fill number `fill` (0, 1, ...) of a training with this seed, played with `policy` on `threads` threads. */
   void fill(const DefenderPolicy& policy, std::uint64_t seed, int fill, int threads);
@@ -43,4 +48,5 @@ private:
   const RollIn& rollIn;
   const MCSDAParameters& parameters;
   std::vector<std::shared_ptr<const MatchSnapshot>> bank;
+  int filled = -1; /**< The number of the last fill, -1 before the first. */
 };
