@@ -120,9 +120,9 @@ set_tests_properties(App.MatchShortGame PROPERTIES PASS_REGULAR_EXPRESSION "scor
 add_test(NAME App.MatchRejectsUnknownOption COMMAND mcsda match --bogus)
 set_tests_properties(App.MatchRejectsUnknownOption PROPERTIES PASS_REGULAR_EXPRESSION "^mcsda match: unknown option --bogus \\(see mcsda match --help\\)\n$")
 add_test(NAME App.MatchRejectsUnknownScenario COMMAND mcsda match --opponent NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
-set_tests_properties(App.MatchRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: Default, DirectAttack, MCSDA, PassingAttack\\)")
+set_tests_properties(App.MatchRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack\\)")
 add_test(NAME App.CollectRejectsUnknownScenario COMMAND mcsda collect --opponent NoSuchStyle --config ${CMAKE_SOURCE_DIR}/Config)
-set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: Default, DirectAttack, MCSDA, PassingAttack\\)")
+set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack\\)")
 # The program's exit codes and usage errors, as a shell sees them (Docs/CommandLine.md).
 mcsda_script_test(App.CommandLineExitCodesAndUsageErrors commandLine.sh CommandLine "command line: all checks passed")
 
@@ -137,7 +137,7 @@ set_tests_properties(Plugin.InstallIntoTree PROPERTIES PASS_REGULAR_EXPRESSION "
 
 # ---- mcsda learn and mcsda policy info (Docs/MCSDA.md, Classifiers) ----
 add_test(NAME App.PolicyInfoShippedPolicy COMMAND mcsda policy info ${CMAKE_SOURCE_DIR}/Config/Policies/mcsdaDefender.cfg)
-set_tests_properties(App.PolicyInfoShippedPolicy PROPERTIES PASS_REGULAR_EXPRESSION "trees: 1.*nodes: 13.*check: valid")
+set_tests_properties(App.PolicyInfoShippedPolicy PROPERTIES PASS_REGULAR_EXPRESSION "iteration: 500\ntrees: 1\nnodes: [0-9]+.*check: valid")
 add_test(NAME App.PolicyInfoRejectsMalformed COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)
 set_tests_properties(App.PolicyInfoRejectsMalformed PROPERTIES PASS_REGULAR_EXPRESSION "malformed.cfg:8: .*jump")
 add_test(NAME App.PolicyInfoRejectsMalformedExitsNonZero COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)

@@ -5,7 +5,7 @@ set datafile columnheaders
 set key top left
 set xlabel "MCSDA iterations of the learner"
 set ylabel "normalised average reward (Eq. 1)"
-set title "Fig. 3: reward per iteration, learner (blue) against the non-learning defender (orange)"
+set title "@TITLE_PREFIX@Fig. 3: reward per iteration, learner (blue) against the non-learning defender (orange)"
 set offsets 50, 50, 0, 0
 set grid ytics
 do for [format in "png svg"] {

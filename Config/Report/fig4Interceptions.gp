@@ -6,7 +6,7 @@ set datafile columnheaders
 do for [format in "png svg"] {
   if (format eq "png") { set terminal pngcairo size 1100,480 font "sans,11" } else { set terminal svg size 1100,480 font "sans,11" }
   set output "fig4Interceptions.".format
-  set multiplot layout 1,2 title "Fig. 4: interceptions, learner (blue) and non-learner (orange)"
+  set multiplot layout 1,2 title "@TITLE_PREFIX@Fig. 4: interceptions, learner (blue) and non-learner (orange)"
   set style fill solid 0.8 noborder
   set boxwidth 30
   set key top left

@@ -8,7 +8,7 @@ set boxwidth 50
 set key top left
 set xlabel "MCSDA iterations of the learner"
 set ylabel "goal difference per seed (learning - non-learning)"
-set title "Table 1: paired goal difference with 95 % CI"
+set title "@TITLE_PREFIX@Table 1: paired goal difference with 95 % CI"
 set offsets 50, 50, 0, 0
 set xzeroaxis lt -1
 set grid ytics

@@ -21,7 +21,7 @@ expectOneLine 2 "^mcsda collect: --threads: 65 is not in \[1, 64\] (see mcsda co
 expectOneLine 2 "^mcsda render: --fps: 0 is not in \[1, 240\]" "$MCSDA" render x.log --fps 0
 expectOneLine 2 "^mcsda train: --backend: quantum is not a rollout back-end (fullMatch, fullSimulator, simplified)" "$MCSDA" train --backend quantum
 expectOneLine 2 "^mcsda: unknown command 'frobnicate'" "$MCSDA" frobnicate
-expectOneLine 2 "no scenario 'Nobody' in $CONFIG/Scenarios (there are: Default, DirectAttack, MCSDA, PassingAttack)$" "$MCSDA" match --learner=Nobody --config "$CONFIG"
+expectOneLine 2 "no scenario 'Nobody' in $CONFIG/Scenarios (there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack)$" "$MCSDA" match --learner=Nobody --config "$CONFIG"
 
 "$MCSDA" --version | grep -q "^mcsda [0-9]" || fail "--version: $("$MCSDA" --version)"
 "$MCSDA" --help > help.txt

@@ -33,9 +33,13 @@ const configuration = (policy, iteration, traceLength = 0) => ({
 });
 const headToHead = (configurations) => ({ mode: 'headToHead', seeds: [5001, 5002], matchesPerPolicy: 4, scenarios: { learner: 'MCSDA', baseline: 'MCSDA' },
   baseline: 'Config/Policies/mcsdaImitation.cfg', intervals: 'Student t on the paired differences; bootstrap for the ratio', configurations, wallSeconds: 12.5 });
+// A defender's heat maps (20 x 14 cells of 500 mm), a blob around a centre that depends on the policy.
+const grid = (cx, cy) => Array.from({ length: 14 }, (_, r) => Array.from({ length: 20 }, (_, c) => Math.round(100 * Math.exp(-((c - cx) ** 2 + (r - cy) ** 2) / 8))));
+const diagnosis = (p) => ({ cellSize: 500, columns: 20, rows: 14, onField: grid(4 + p, 7), fromBall: grid(9 - p / 2, 7),
+  concededGoals: [{ ball: [-3000, 500], defender: [-3500, 0], keeper: [-4300, 0], atShot: true, defenderToSegment: 300, goalSide: true }] });
 const evaluation = (files) => ({ matches: 4, seeds: [5001, 5002, 5003, 5004], scenarios: ['MCSDA', 'DirectAttack'], wallSeconds: 3.5,
   policies: files.map((file, p) => ({ file, baseline: p === 0, reward: mi(0.7 + 0.01 * p), defenderInterceptions: 7.5 + p, teamInterceptions: 20.25, goalsScored: p, goalsConceded: 4,
-    difference: p === 0 ? null : mi(0.01 * p, 0.02) })) });
+    difference: p === 0 ? null : mi(0.01 * p, 0.02), diagnosis: diagnosis(p) })) });
 const train = (iterations, init) => ({ iterations, iterationsThisRun: iterations, seed: 1, samples: 1000, policy: 'out/policy.cfg', wallSeconds: 42, timings: {}, written: [], rollInLogs: 0, init,
   perIteration: Array.from({ length: iterations }, (_, i) => ({ iteration: i + 1, meanValue: 0.5 + 0.3 * (1 - Math.exp(-(i + 1) / (init === 'none' ? 150 : 50))) })) });
 const iterations = [100, 200, 300, 400, 500];
@@ -51,7 +55,12 @@ const stages = {
   expert: evaluation(['Config/Policies/mcsdaImitation.cfg', ...policies]),
   otherOpponent: evaluation(['Config/Policies/mcsdaImitation.cfg', ...policies]),
   curveInitialised: curve('out/init'),
-  curveNone: curve('out/none')
+  curveNone: curve('out/none'),
+  // The second preset (goalSide): its training, head-to-head and evaluations.
+  trainGoalSide: train(500, 'imitation'),
+  headToHeadGoalSide: headToHead(iterations.map((i, k) => configuration('goal/mcsdaIteration' + i + '.cfg', iterations[k]))),
+  expertGoalSide: evaluation(['goal/mcsdaImitation.cfg', ...iterations.map((i) => 'goal/mcsdaIteration' + i + '.cfg')]),
+  otherOpponentGoalSide: evaluation(['goal/mcsdaImitation.cfg', ...iterations.map((i) => 'goal/mcsdaIteration' + i + '.cfg')])
 };
 fs.mkdirSync(path.join(dir, 'stages'), { recursive: true });
 for(const [name, json] of Object.entries(stages))

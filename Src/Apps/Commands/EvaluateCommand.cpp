@@ -9,6 +9,7 @@
 #include "CommandLine.h"
 #include "Tools/Messages.h"
 #include "CommonOptions.h"
+#include "DiagnosisOutput.h"
 #include "IntervalOutput.h"
 #include "HeadToHeadReport.h"
 #include "Progress.h"
@@ -56,6 +57,7 @@ namespace
     MeanInterval reward, difference;
     MeanInterval concededDifference; /**< Goals conceded per match, paired with the baseline's match of the seed. */
     double defenderInterceptions = 0.0, teamInterceptions = 0.0, goalSideShare = 0.0, ballGoalDistance = 0.0;
+    DefenderDiagnosis diagnosis; /**< Of every match. */
     int scored = 0, conceded = 0;
     int decisions = 0, followed = 0;
   };
@@ -73,6 +75,7 @@ namespace
       summary.teamInterceptions += results[s].teamInterceptions / static_cast<double>(results.size());
       summary.goalSideShare += results[s].goalSideShare / static_cast<double>(results.size());
       summary.ballGoalDistance += results[s].ballGoalDistance / static_cast<double>(results.size());
+      summary.diagnosis.merge(results[s].diagnosis);
       summary.scored += results[s].goalsScored;
       summary.conceded += results[s].goalsConceded;
       summary.decisions += results[s].decisions;
@@ -141,7 +144,7 @@ namespace
         {"teamInterceptions", summary.teamInterceptions}, {"goalsScored", summary.scored}, {"goalsConceded", summary.conceded},
         {"difference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.difference)},
         {"concededDifference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.concededDifference)}, {"goalSideShare", summary.goalSideShare},
-        {"ballGoalDistance", summary.ballGoalDistance}};
+        {"ballGoalDistance", summary.ballGoalDistance}, {"diagnosis", DiagnosisOutput::json(summary.diagnosis)}};
       if(options.search)
         row["searches"] = {{"decisions", summary.decisions}, {"followed", summary.followed}};
       rows.push_back(row);
@@ -150,8 +153,10 @@ namespace
     for(std::size_t p = 0; p < policies.size(); ++p)
     {
       const Summary where = summarise(results[p], results[0]);
-      out.print("%s: goal-side of the ball %.1f %% of the time (within %.0f mm of the segment from the ball to its goal), %.0f mm from it on average\n",
-        p == 0 ? baselineFile.c_str() : options.policies[p - 1].c_str(), 100.0 * where.goalSideShare, MatchStatistics::goalSideWidth, where.ballGoalDistance);
+      const std::string& file = p == 0 ? baselineFile : options.policies[p - 1];
+      out.print("%s: goal-side of the ball %.1f %% of the time (within %.0f mm of the segment from the ball to its goal), %.0f mm from it on average\n", file.c_str(),
+        100.0 * where.goalSideShare, MatchStatistics::goalSideWidth, where.ballGoalDistance);
+      out.print("%s: %s\n", file.c_str(), DiagnosisOutput::concededGoals(where.diagnosis).c_str());
     }
     for(std::size_t p = 0; p < policies.size(); ++p)
     {

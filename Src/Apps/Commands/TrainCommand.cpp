@@ -33,8 +33,9 @@ namespace
     "from the demonstrations (iteration 0), then in each of N iterations plays a roll-in of T decision\n"
     "steps with the current policy (the learner team against the expert team), evaluates every feasible\n"
     "action in each step by K rollouts of H steps, labels the step with the best action, aggregates and\n"
-    "retrains. Parameters come from CONFIG/Learning/mcsda.cfg (or --parameters); the options override\n"
-    "them. The imitation set is 'demonstrations' of the demonstrations (mcsda.cfg), drawn with the seed.\n"
+    "retrains. Parameters come from CONFIG/Learning/mcsda.cfg (or --parameters), then from the preset\n"
+    "(--preset: paper is the paper's configuration, goalSide the shipped policy's); the options override\n"
+    "both. The imitation set is 'demonstrations' of the demonstrations (mcsda.cfg), drawn with the seed.\n"
     "With --init none (the paper's non-initialised learner, Fig. 5) iteration 0 is a policy that always\n"
     "stands and the dataset starts empty: no demonstrations are read.\n"
     "Ctrl-C or SIGTERM stops after the current iteration's checkpoint (exit code 130 or 143); run the same command again\n"
@@ -42,7 +43,7 @@ namespace
 
   struct Options
   {
-    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parameters, logs, backend, rollInStart, json;
+    std::string demonstrations = "demonstrations.dat", work = "mcsda-training", policies, config, parameters, preset, opponent, logs, backend, rollInStart, json;
     std::vector<int> save = {0, 100, 200, 300, 400, 500};
     int logEvery = 1, iterations = -1, simulations = -1, horizon = -1, steps = -1, threads = 2;
     float rewardBall = -1.f, rewardGoalSide = -1.f;
@@ -59,11 +60,22 @@ namespace
   /** The parameters of the file with the options' overrides; false (and the message printed) if they are bad. */
   bool readParameters(const Options& options, MCSDAParameters& parameters)
   {
-    if(!readMCSDAParameters(CommonOptions::configDirectory(options.config), options.parameters, parameters))
+    const std::string configDirectory = CommonOptions::configDirectory(options.config);
+    if(!readMCSDAParameters(configDirectory, options.parameters, parameters))
     {
       std::cerr << Messages::unreadable(options.parameters) << "\n";
       return false;
     }
+    if(!options.preset.empty() && !readMCSDAPreset(configDirectory, presetFile(configDirectory, options.preset), parameters))
+    {
+      std::string names;
+      for(const std::string& name : presetNames(configDirectory))
+        names += (names.empty() ? "" : ", ") + name;
+      std::cerr << "mcsda train: no preset '" << options.preset << "' (" << presetFile(configDirectory, options.preset) << " cannot be read; there are: " << names << ")\n";
+      return false;
+    }
+    if(!options.opponent.empty())
+      parameters.opponentScenario = options.opponent;
     if(options.iterations >= 0)
       parameters.iterations = options.iterations;
     if(options.simulations > 0)
@@ -342,6 +354,11 @@ namespace
     CommonOptions::addSeed(app, options->seed);
     CommonOptions::addThreads(app, options->threads);
     app.add_option("--parameters", options->parameters, "the training parameters (default CONFIG/Learning/mcsda.cfg)")->type_name("FILE");
+    app.add_option("--preset", options->preset,
+         "a preset over the parameters: NAME is CONFIG/Learning/Presets/NAME.cfg (paper: the paper's configuration, mcsda.cfg unchanged; goalSide: the shipped policy's), or a FILE; "
+         "its attributes replace mcsda.cfg's, the other options replace both")
+      ->type_name("NAME");
+    app.add_option("--opponent", options->opponent, "the expert team's scenario, CONFIG/Scenarios/SCENARIO (default mcsda.cfg's opponentScenario)")->type_name("SCENARIO");
     app.add_option("--log", options->logs, "record roll-ins as match logs DIR/iteration<i>.log with the Monte Carlo search of every labelled step; mcsda render shows them; the training is the same with or without")
       ->type_name("DIR");
     app.add_option("--log-every", options->logEvery, "record iterations 1, 1+N, 1+2N, ...")->check(CommonOptions::range(1, 1000000))->capture_default_str()->type_name("N");

@@ -39,6 +39,7 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
   result.reward = stats.players()[learner].averageReward();
   result.goalSideShare = stats.players()[learner].goalSideShare();
   result.ballGoalDistance = stats.players()[learner].averageBallGoalDistance();
+  result.diagnosis = stats.players()[learner].diagnosis;
   result.defenderInterceptions = stats.players()[learner].interceptions;
   result.teamInterceptions = stats.teams()[0].interceptions;
   result.goalsScored = stats.teams()[0].goals;

@@ -29,6 +29,7 @@ struct PolicyMatchResult
   int goalsConceded = 0;
   double goalSideShare = 0.0; /**< The learner defender's share of time goal-side of the ball (PlayerStatistics::goalSideShare). */
   double ballGoalDistance = 0.0; /**< Its mean distance to the segment from the ball to its goal, mm. */
+  DefenderDiagnosis diagnosis; /**< Where it stood, and the situations of the goals conceded. */
   int decisions = 0; /**< The learner's decisions searched (only with search parameters). */
   int followed = 0; /**< Of them, those in which it chose the search's best action. */
 };

@@ -39,7 +39,8 @@ namespace
     return rows;
   }
 
-  void headToHeadTables(const std::string& file, const Json& stage, Json& tables)
+  /** Fig. 3, Fig. 4, Table 1 and the other head-to-head figures, as tables named NAME + suffix. */
+  void headToHeadTables(const std::string& file, const Json& stage, Json& tables, const std::string& suffix)
   {
     Json fig3 = table({"iteration", "learnerMean", "learnerLow", "learnerHigh", "baselineMean", "baselineLow", "baselineHigh", "differenceMean", "differenceLow", "differenceHigh"});
     Json fig4 = table({"iteration", "learnerSum", "baselineSum", "learnerMean", "learnerLow", "learnerHigh", "baselineMean", "baselineLow", "baselineHigh", "ratio", "ratioLow", "ratioHigh"});
@@ -69,10 +70,10 @@ namespace
         c.at("possession").at("baseline").at("mean").get<double>(), c.at("teamInterceptions").at("learner").at("mean").get<double>(),
         c.at("teamInterceptions").at("baseline").at("mean").get<double>()}));
     }
-    tables["fig3Reward"] = fig3;
-    tables["fig4Interceptions"] = fig4;
-    tables["table1Scores"] = table1;
-    tables["headToHead"] = other;
+    tables["fig3Reward" + suffix] = fig3;
+    tables["fig4Interceptions" + suffix] = fig4;
+    tables["table1Scores" + suffix] = table1;
+    tables["headToHead" + suffix] = other;
   }
 
   void initialisationTables(const std::string& file, const Json& stage, Json& tables)
@@ -131,6 +132,33 @@ namespace
     return result;
   }
 
+  /**
+   * The heat maps of where the defender stood (DefenderDiagnosis) with the baseline policy and the
+   * last iteration of an evaluate stage: per cell its centre and each one's share of the samples, %.
+   */
+  Json heatMapTable(const std::string& file, const Json& stage)
+  {
+    const auto ordered = byIteration(file, stage.at("policies"), "file");
+    Json result = table({"x", "y", "baselineOnField", "lastOnField", "baselineFromBall", "lastFromBall"});
+    const Json& first = ordered.front().second->at("diagnosis");
+    const Json& last = ordered.back().second->at("diagnosis");
+    const int columns = first.at("columns").get<int>(), rows = first.at("rows").get<int>();
+    const double cell = first.at("cellSize").get<double>();
+    const auto share = [&](const Json& diagnosis, const char* map, int row, int column) {
+      const Json& grid = diagnosis.at(map);
+      double total = 0.;
+      for(const Json& cells : grid)
+        for(const Json& count : cells)
+          total += count.get<double>();
+      return total > 0. ? Json(100. * grid.at(row).at(column).get<double>() / total) : Json(0.);
+    };
+    for(int row = 0; row < rows; ++row)
+      for(int column = 0; column < columns; ++column)
+        result["rows"].push_back(Json::array({(column + 0.5 - columns / 2.) * cell, (row + 0.5 - rows / 2.) * cell, share(first, "onField", row, column), share(last, "onField", row, column),
+          share(first, "fromBall", row, column), share(last, "fromBall", row, column)}));
+    return result;
+  }
+
   /** Runs a table's computation; nlohmann's errors (a key missing, a wrong type) name the file. */
   template<typename Job>
   void fromStage(const ReportInput& input, const std::string& stage, Job job)
@@ -146,8 +174,11 @@ namespace
   }
 }
 
-const char* const ReportData::tableNames[10] = {"fig3Reward", "fig4Interceptions", "table1Scores", "headToHead", "fig5Initialisation", "fig5Summary", "learningCurves",
-  "learningCurveEvaluations", "expert", "otherOpponent"};
+const char* const ReportData::presetSuffix = "GoalSide";
+
+const char* const ReportData::tableNames[18] = {"fig3Reward", "fig4Interceptions", "table1Scores", "headToHead", "fig5Initialisation", "fig5Summary", "learningCurves",
+  "learningCurveEvaluations", "expert", "otherOpponent", "defenderHeatMaps", "fig3RewardGoalSide", "fig4InterceptionsGoalSide", "table1ScoresGoalSide", "headToHeadGoalSide",
+  "expertGoalSide", "otherOpponentGoalSide", "defenderHeatMapsGoalSide"};
 
 std::vector<double> ReportData::meanPerSecond(const std::vector<std::vector<double>>& traces)
 {
@@ -186,7 +217,10 @@ std::vector<double> ReportData::centredMovingAverage(const std::vector<double>& 
 nlohmann::json ReportData::tables(const ReportInput& input)
 {
   Json tables = Json::object();
-  fromStage(input, "headToHead", [&](const Json& stage) { headToHeadTables(input.files.at("headToHead"), stage, tables); });
+  fromStage(input, "headToHead", [&](const Json& stage) { headToHeadTables(input.files.at("headToHead"), stage, tables, ""); });
+  const std::string preset = presetSuffix, presetHeadToHead = "headToHead" + preset;
+  if(input.has(presetHeadToHead))
+    fromStage(input, presetHeadToHead, [&](const Json& stage) { headToHeadTables(input.files.at(presetHeadToHead), stage, tables, preset); });
   if(input.has("initialisation"))
     fromStage(input, "initialisation", [&](const Json& stage) { initialisationTables(input.files.at("initialisation"), stage, tables); });
 
@@ -241,8 +275,18 @@ nlohmann::json ReportData::tables(const ReportInput& input)
     }
     tables["learningCurveEvaluations"] = evaluations;
   }
-  for(const char* stage : {"expert", "otherOpponent"})
-    if(input.has(stage))
-      fromStage(input, stage, [&](const Json& json) { tables[stage] = evaluationTable(input.files.at(stage), json); });
+  for(const std::string& suffix : {std::string(), preset})
+  {
+    for(const std::string stage : {"expert" + suffix, "otherOpponent" + suffix})
+      if(input.has(stage))
+        fromStage(input, stage, [&](const Json& json) { tables[stage] = evaluationTable(input.files.at(stage), json); });
+    // Stages of an evaluate from before the diagnosis have none.
+    const std::string expert = "expert" + suffix;
+    if(input.has(expert))
+      fromStage(input, expert, [&](const Json& json) {
+        if(!json.at("policies").empty() && json.at("policies").at(0).contains("diagnosis"))
+          tables["defenderHeatMaps" + suffix] = heatMapTable(input.files.at(expert), json);
+      });
+  }
   return tables;
 }

@@ -21,7 +21,10 @@ namespace ReportData
   constexpr int movingAverageIterations = 25;
 
   /** The names of all tables there can be (so that a later report removes the CSV of one it has no data for). */
-  extern const char* const tableNames[10];
+  extern const char* const tableNames[18];
+
+  /** The second preset's stages and tables (Make/experiment, the preset goalSide): NAME + this. */
+  extern const char* const presetSuffix;
 
   /**
    * The tables by name (fig3Reward, fig4Interceptions, table1Scores, headToHead; fig5Initialisation and

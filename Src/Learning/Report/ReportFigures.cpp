@@ -53,9 +53,18 @@ namespace
   }
 
   /** The template with its placeholders replaced. */
-  std::string script(const std::string& templateText)
+  void replaceAll(std::string& text, const std::string& what, const std::string& by)
+  {
+    for(std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + by.size()))
+      text.replace(at, what.size(), by);
+  }
+
+  std::string script(const std::string& templateText, const ReportFigure& figure)
   {
     std::string text = templateText;
+    if(figure.source)
+      replaceAll(text, figure.source, figure.name);
+    replaceAll(text, "@TITLE_PREFIX@", figure.titlePrefix);
     for(const auto& [placeholder, number] : {std::make_pair(std::string("@MOVING_AVERAGE_SECONDS@"), ReportData::movingAverageSeconds),
           std::make_pair(std::string("@MOVING_AVERAGE_ITERATIONS@"), ReportData::movingAverageIterations)})
     {
@@ -93,7 +102,12 @@ const std::vector<ReportFigure>& ReportFigures::all()
     {"table1Scores", "Table 1: the paired goal difference per iteration", {"table1Scores"}},
     {"fig5Initialisation", "Fig. 5: initialised against non-initialised learner", {"fig5Initialisation", "fig5Summary"}},
     {"learningCurves", "Learning curves: mean V(s, a*) of the labelled states per iteration", {"learningCurves"}},
-    {"learningCurveEvaluations", "Learning curves: the quick evaluations' reward", {"learningCurveEvaluations"}}};
+    {"learningCurveEvaluations", "Learning curves: the quick evaluations' reward", {"learningCurveEvaluations"}},
+    {"defenderHeatMaps", "Where the defender stands against the expert team: imitation and the last iteration", {"defenderHeatMaps"}},
+    {"fig3RewardGoalSide", "The goalSide preset, Fig. 3: the defenders' normalised average reward per iteration", {"fig3RewardGoalSide"}, "fig3Reward", "goalSide preset: "},
+    {"fig4InterceptionsGoalSide", "The goalSide preset, Fig. 4: the defenders' interceptions per iteration", {"fig4InterceptionsGoalSide"}, "fig4Interceptions", "goalSide preset: "},
+    {"table1ScoresGoalSide", "The goalSide preset, Table 1: the paired goal difference per iteration", {"table1ScoresGoalSide"}, "table1Scores", "goalSide preset: "},
+    {"defenderHeatMapsGoalSide", "The goalSide preset: where the defender stands against the expert team", {"defenderHeatMapsGoalSide"}, "defenderHeatMaps", "goalSide preset: "}};
   return figures;
 }
 
@@ -113,12 +127,12 @@ std::vector<std::string> ReportFigures::draw(const std::string& directory, const
         std::filesystem::remove(figures / (std::string(figure.name) + extension));
       continue;
     }
-    const std::string templateFile = configDirectory + "/Report/" + figure.name + ".gp";
+    const std::string templateFile = configDirectory + "/Report/" + (figure.source ? figure.source : figure.name) + ".gp";
     std::string templateText;
     if(!File::readText(templateFile, templateText))
       throw ReportInputError(templateFile);
     const std::string name = std::string(figure.name) + ".gp";
-    const std::string text = script(templateText);
+    const std::string text = script(templateText, figure);
     const WorkFolder work(directory);
     File::writeAtomically(work.path + "/" + name, text);
     runGnuplot(gnuplot, work.path, name);

@@ -2,7 +2,7 @@
  * @file Learning/Report/ReportFigures.h
  *
  * The report's figures: gnuplot scripts, one per figure, from the templates CONFIG/Report/NAME.gp
- * (the one source of them), copied into DIR/figures/ (with @MOVING_AVERAGE_SECONDS@ replaced) and
+ * (the one source of them), copied into DIR/figures/ (with @MOVING_AVERAGE_SECONDS@ and @TITLE_PREFIX@ replaced) and
  * run by gnuplot as a child process (posix_spawn, no shell). Each script reads its CSVs from ../data/ and
  * writes NAME.png (pngcairo) and NAME.svg; gnuplot runs in a fresh folder beside data/ and the
  * images are renamed into figures/ after it succeeded, so that none is ever seen half written.
@@ -17,9 +17,16 @@
 
 struct ReportFigure
 {
-  const char* name; /**< The template's, the script's and the images' name. */
+  const char* name; /**< The script's and the images' name. */
   const char* title; /**< For the page. */
   std::vector<const char*> tables; /**< The tables (ReportData.h) it plots; drawn only when all exist. */
+  /**
+   * The template, CONFIG/Report/SOURCE.gp; nullptr: NAME.gp. A figure of another template has
+   * SOURCE replaced by NAME in it (its tables, its images). @TITLE_PREFIX@ in a template is
+   * replaced by titlePrefix.
+   */
+  const char* source = nullptr;
+  const char* titlePrefix = "";
 };
 
 namespace ReportFigures

@@ -10,7 +10,8 @@
 ReportInputError::ReportInputError(const std::string& unreadableFile) : std::runtime_error(Messages::unreadable(unreadableFile)) {}
 
 const char* const ReportInputs::requiredStages[3] = {"collect", "train", "headToHead"};
-const char* const ReportInputs::optionalStages[6] = {"trainNone", "initialisation", "expert", "otherOpponent", "curveInitialised", "curveNone"};
+const char* const ReportInputs::optionalStages[10] = {"trainNone", "initialisation", "expert", "otherOpponent", "curveInitialised", "curveNone", "trainGoalSide", "headToHeadGoalSide",
+  "expertGoalSide", "otherOpponentGoalSide"};
 const char* const ReportInputs::videoPath = "video/headToHead.mp4";
 
 std::string ReportInputs::plainMessage(const std::exception& error)

@@ -37,7 +37,7 @@ namespace ReportInputs
 {
   /** The stages a report needs (collect, train, headToHead), then the optional ones. */
   extern const char* const requiredStages[3];
-  extern const char* const optionalStages[6];
+  extern const char* const optionalStages[10];
 
   /** The path of the video, relative to DIR (also the page's link). */
   extern const char* const videoPath;

@@ -172,7 +172,7 @@ std::string ReportPage::write(const nlohmann::json& results)
     "</style></head><body>\n<h1>MCSDA: the paper's evaluation (Riccio, Capobianco, Nardi 2016), as measured by mcsda</h1>\n";
   html += "<h2>What was run</h2>\n" + whatRan(results);
   html += "<h2>The paper's claims and ours</h2>\n" + claims(results);
-  html += "<h2>Head to head: the learning team against the non-learning team</h2>\n";
+  html += "<h2>Head to head: the learning team against the non-learning team (the paper preset)</h2>\n";
   html += section(results, "fig3Reward", "Fig. 3: normalised average reward") + section(results, "fig4Interceptions", "Fig. 4: interceptions (sums, per-match means, ratio with bootstrap CI)") +
     section(results, "table1Scores", "Table 1: scores (sums, wins/draws/losses of the learning team, paired goal difference per seed)") + table1(results) +
     section(results, "headToHead", "Shots, possession and team interceptions (per match)");
@@ -185,6 +185,15 @@ std::string ReportPage::write(const nlohmann::json& results)
                                         : "<video controls muted preload=\"auto\" width=\"960\" src=\"" + escape(results.at("video").get<std::string>()) + "\"></video>\n";
   html += "<h2>Against the expert team and against another opponent</h2>\n" + section(results, "expert", "Against DirectAttack (the expert team, the training opponent)") +
     section(results, "otherOpponent", "Against PassingAttack (an opponent not trained on)");
+  html += "<h2>The goalSide preset (the shipped policy's reward), the same protocol</h2>\n";
+  if(!results.at("tables").contains("table1ScoresGoalSide"))
+    html += notRun("The goalSide preset");
+  else
+    html += section(results, "fig3RewardGoalSide", "goalSide, Fig. 3: normalised average reward (Eq. 1, the paper's measure)") +
+      section(results, "fig4InterceptionsGoalSide", "goalSide, Fig. 4: interceptions") +
+      section(results, "table1ScoresGoalSide", "goalSide, Table 1: scores (paired goal difference per seed)") +
+      section(results, "headToHeadGoalSide", "goalSide: shots, possession and team interceptions (per match)") +
+      section(results, "expertGoalSide", "goalSide: against DirectAttack (the expert team)") + section(results, "otherOpponentGoalSide", "goalSide: against PassingAttack");
   html += "<h2>How it was produced</h2>\n" + provenance(results.at("run"));
   html += "<p>All numbers: <a href=\"results.json\">results.json</a>.</p>\n</body></html>\n";
   return html;

@@ -11,7 +11,9 @@
 #include "Learning/Classifiers/ClassifierKind.h"
 #include "Learning/Training/Rollouts/RolloutBackend.h"
 #include "Simulation/World/SimParameters.h"
+#include "Tools/Streams/InMapOverlayFile.h"
 #include "Tools/Streams/ParameterRules.h"
+#include <algorithm>
 #include <filesystem>
 
 namespace
@@ -65,6 +67,36 @@ bool readMCSDAParameters(const std::string& configDirectory, const std::string& 
   parameters.rolloutsDirectory = (std::filesystem::path(file).parent_path() / "Rollouts").string();
   readDefenderParameters(configDirectory, parameters);
   return true;
+}
+
+bool readMCSDAPreset(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters)
+{
+  InMapOverlayFile stream(file);
+  if(!stream.exists())
+    return false;
+  stream >> parameters;
+  ParameterRules rules(stream);
+  checkRules(rules, parameters);
+  rules.check();
+  readDefenderParameters(configDirectory, parameters);
+  return true;
+}
+
+std::string presetFile(const std::string& configDirectory, const std::string& preset)
+{
+  const bool isFile = preset.find('/') != std::string::npos || (preset.size() > 4 && preset.compare(preset.size() - 4, 4, ".cfg") == 0);
+  return isFile ? preset : configDirectory + "/Learning/Presets/" + preset + ".cfg";
+}
+
+std::vector<std::string> presetNames(const std::string& configDirectory)
+{
+  std::vector<std::string> names;
+  std::error_code error;
+  for(const auto& entry : std::filesystem::directory_iterator(configDirectory + "/Learning/Presets", error))
+    if(entry.is_regular_file() && entry.path().extension() == ".cfg")
+      names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 void readDefenderParameters(const std::string& configDirectory, MCSDAParameters& parameters)

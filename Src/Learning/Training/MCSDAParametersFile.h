@@ -15,9 +15,23 @@
 
 #include "MCSDAParameters.h"
 #include <string>
+#include <vector>
 
 /** False if `file` cannot be read; throws ConfigError for bad content or a missing defender file. */
 bool readMCSDAParameters(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters);
+
+/**
+ * Reads a preset over parameters read before (InMapOverlayFile: the attributes it has replace
+ * theirs, each checked as in mcsda.cfg) and the defender's files again; false if `file` cannot be
+ * read; throws ConfigError for bad content.
+ */
+bool readMCSDAPreset(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters);
+
+/** The file of a preset: NAME is CONFIG/Learning/Presets/NAME.cfg, a name with '/' or ending in .cfg a file as given. */
+std::string presetFile(const std::string& configDirectory, const std::string& preset);
+
+/** The presets in CONFIG/Learning/Presets/, sorted by name (without .cfg). */
+std::vector<std::string> presetNames(const std::string& configDirectory);
 
 /** DefenderActionProvider's decisionPeriod on the current robot's search path (a file:line ConfigError if out of its range). */
 int readDecisionPeriod();

@@ -50,6 +50,7 @@ void MatchStatistics::addEvents(const SimModel& model, const WorldState& state, 
           ++player->interceptions;
         }
         lastTouchTeam = team;
+        shotPending[team] = false; // the defending team touched the ball: a shot at its goal is over
         if(event.type == SimEvent::kick)
         {
           ++player->kicks;
@@ -57,18 +58,29 @@ void MatchStatistics::addEvents(const SimModel& model, const WorldState& state, 
           {
             ++teamStats[team].shots;
             ++player->shots;
+            lastShotAgainst[1 - team] = situation(model, state, 1 - team);
+            lastShotAgainst[1 - team].atShot = true;
+            shotPending[1 - team] = true;
           }
         }
         break;
       }
       case SimEvent::goal:
+      {
         ++teamStats[event.team].goals;
         if(player && player->team == event.team)
           ++player->goals;
         lastTouchTeam = -1;
+        const int conceding = 1 - event.team;
+        const int defender = model.robotIndex(conceding, model.match.defenderNumber);
+        if(defender >= 0)
+          playerStats[defender].diagnosis.concededGoals.push_back(shotPending[conceding] ? lastShotAgainst[conceding] : situation(model, state, conceding));
+        shotPending = {false, false};
         break;
+      }
       case SimEvent::out:
         lastTouchTeam = -1;
+        shotPending = {false, false};
         break;
       case SimEvent::fall:
         ++player->falls;
@@ -105,5 +117,23 @@ void MatchStatistics::addStep(const SimModel& model, const WorldState& state)
       const float toBallGoalSegment = Geometry::getDistanceToEdge(Geometry::Line(state.ball.position, ownGoal - state.ball.position), robot);
       playerStats[i].ballGoalDistanceSum += toBallGoalSegment;
       playerStats[i].goalSideSamples += toBallGoalSegment <= goalSideWidth;
+      const Pose2f toTeam = -SimModel::teamToWorld(model.robots[i].team);
+      playerStats[i].diagnosis.onField.add(toTeam * robot);
+      playerStats[i].diagnosis.fromBall.add(toTeam * robot - toTeam * state.ball.position);
     }
+}
+
+ConcededGoalSituation MatchStatistics::situation(const SimModel& model, const WorldState& state, int team) const
+{
+  ConcededGoalSituation result;
+  const Pose2f toTeam = -SimModel::teamToWorld(team);
+  result.ball = toTeam * state.ball.position;
+  const int defender = model.robotIndex(team, model.match.defenderNumber), keeper = model.robotIndex(team, 1);
+  if(defender >= 0)
+    result.defender = toTeam * state.robots[defender].pose.translation;
+  if(keeper >= 0)
+    result.keeper = toTeam * state.robots[keeper].pose.translation;
+  const Vector2f ownGoal(model.field.xPosOwnGroundLine, 0.f);
+  result.defenderToSegment = Geometry::getDistanceToEdge(Geometry::Line(result.ball, ownGoal - result.ball), result.defender);
+  return result;
 }

@@ -7,11 +7,12 @@
  * (a contact or kick after another robot's, or after half a second without one), interceptions
  * (a touch after the last touch was an opponent's), and each defender's average normalised
  * reward R = (D - |p_robot - p_ball|) / D, D = field diagonal, sampled every
- * rewardSamplePeriod ms of play.
+ * rewardSamplePeriod ms of play, with where it stood (DefenderDiagnosis.h).
  */
 
 #pragma once
 
+#include "DefenderDiagnosis.h"
 #include "Simulation/World/SimEvent.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/WorldState.h"
@@ -33,6 +34,7 @@ struct PlayerStatistics
   int rewardSamples = 0;
   int goalSideSamples = 0; /**< Defenders, of the reward samples: those in which it was goal-side of the ball. */
   double ballGoalDistanceSum = 0.0; /**< Defenders: the sum over the reward samples of its distance to the segment from the ball to its own goal, mm. */
+  DefenderDiagnosis diagnosis; /**< Defenders: where it stood, and the situations of the goals its team conceded. */
 
   double averageReward() const { return rewardSamples ? rewardSum / rewardSamples : 0.0; }
   /** The share of the reward samples in which the defender was within goalSideWidth of the segment from the ball to its own goal's centre. */
@@ -71,6 +73,11 @@ public:
   static bool isShot(const SimModel& model, int team, const Vector2f& from, const Vector2f& velocity);
 
 private:
+  /** Where the defender and the goalkeeper of team `team` and the ball are now, in that team's frame. */
+  ConcededGoalSituation situation(const SimModel& model, const WorldState& state, int team) const;
+
+  std::array<ConcededGoalSituation, 2> lastShotAgainst; /**< Per team: the situation at the last shot at its goal. */
+  std::array<bool, 2> shotPending = {false, false}; /**< Per team: that shot is still the last thing that happened to the ball near its goal. */
   std::array<TeamStatistics, 2> teamStats;
   std::vector<PlayerStatistics> playerStats;
   int lastTouchTeam = -1;

@@ -34,5 +34,5 @@ TEST(MatchCommandTest, UsageErrorsAreOneLineNamingTheOption)
   EXPECT_EQ(runCommand("render", {"x.log", "--size", "321x240", "--png", "6"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda render: --size: 321x240 is not WxH with each side even and in [16, 8192] (see mcsda render --help)\n") << "one rule for videos and stills";
   EXPECT_EQ(runCommand("match", {"--opponent", "NoSuchStyle", "--config", config}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda match: no scenario 'NoSuchStyle' in " + config + "/Scenarios (there are: Default, DirectAttack, MCSDA, PassingAttack)\n");
+  EXPECT_EQ(err, "mcsda match: no scenario 'NoSuchStyle' in " + config + "/Scenarios (there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack)\n");
 }

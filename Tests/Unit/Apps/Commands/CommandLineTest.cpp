@@ -91,17 +91,18 @@ TEST(CommandLineTest, AnUnknownScenarioListsTheScenariosThereAre)
 {
   std::string out, err;
   EXPECT_EQ(runCommand("collect", {"--opponent", "NoSuchStyle", "--config", config}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda collect: no scenario 'NoSuchStyle' in " + config + "/Scenarios (there are: Default, DirectAttack, MCSDA, PassingAttack)\n");
+  EXPECT_EQ(err, "mcsda collect: no scenario 'NoSuchStyle' in " + config + "/Scenarios (there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack)\n");
   EXPECT_EQ(runCommand("evaluate", {"some.cfg", "--learner=Nobody", "--config", config}, out, err), CommandLine::badInput);
-  EXPECT_EQ(err, "mcsda evaluate: no scenario 'Nobody' in " + config + "/Scenarios (there are: Default, DirectAttack, MCSDA, PassingAttack)\n");
+  EXPECT_EQ(err, "mcsda evaluate: no scenario 'Nobody' in " + config + "/Scenarios (there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack)\n");
 }
 
 TEST(CommandLineTest, ScenariosListsOneLineEach)
 {
   std::string out, err;
   ASSERT_EQ(runCommand("scenarios", {"--config", config}, out, err), 0) << err;
-  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 4) << out;
-  EXPECT_EQ(out.rfind("Default: ", 0), 0u) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 6) << out;
+  EXPECT_NE(out.find("\nDefault: "), std::string::npos) << out;
+  EXPECT_NE(out.find("\nHighPress: 1 file instead of Default's (BehaviorControl/baselineDefenderCard.cfg)\n"), std::string::npos) << out;
   EXPECT_NE(out.find("\nMCSDA: 1 file instead of Default's (BehaviorControl/"), std::string::npos) << out;
 }
 

@@ -91,7 +91,7 @@ TEST(ReportCommand, CsvsMatchResultsJsonAndFiguresAreDrawn)
   EXPECT_EQ(page.find("http"), std::string::npos);
   EXPECT_EQ(page.find("<script"), std::string::npos);
   EXPECT_EQ(results.at("paper").at("table1").at("rows").size(), 5u);
-  EXPECT_NE(out.find("not run: curveInitialised, curveNone, expert, otherOpponent, trainNone, video"), std::string::npos) << out;
+  EXPECT_NE(out.find("not run: curveInitialised, curveNone, expert, expertGoalSide, headToHeadGoalSide, otherOpponent, otherOpponentGoalSide, trainGoalSide, trainNone, video"), std::string::npos) << out;
 }
 
 TEST(ReportCommand, MissingStageFileNamesItWithExitCode2)

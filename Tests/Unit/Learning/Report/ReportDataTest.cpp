@@ -120,4 +120,27 @@ TEST(ReportData, EveryStageGivesItsTableAndEveryTableIsNamed)
   EXPECT_DOUBLE_EQ(evaluations[2][4].get<double>(), 0.71);
   EXPECT_TRUE(tables.at("expert").at("rows")[0][4].is_null()) << "the baseline has no difference";
   EXPECT_DOUBLE_EQ(tables.at("learningCurves").at("rows")[1][2].get<double>(), 0.52);
+  // The goalSide preset's tables come from its own stages.
+  ASSERT_EQ(tables.at("table1ScoresGoalSide").at("rows").size(), 1u);
+  EXPECT_EQ(tables.at("table1ScoresGoalSide").at("rows")[0][0], 100);
+  EXPECT_EQ(tables.at("table1Scores").at("rows").size(), 2u);
+}
+
+TEST(ReportData, HeatMapsAreSharesOfTheSamplesPerCell)
+{
+  TemporaryFolder folder;
+  ReportStages::writeFolder(folder.root());
+  ReportStages::writeOptionalStages(folder.root());
+  const nlohmann::json tables = ReportData::tables(ReportInputs::read(folder.root().string()));
+  const nlohmann::json& rows = tables.at("defenderHeatMaps").at("rows");
+  // Columns x, y, baselineOnField, lastOnField, baselineFromBall, lastFromBall; cells row-major from -y.
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_DOUBLE_EQ(rows[1][0].get<double>(), 500.);
+  EXPECT_DOUBLE_EQ(rows[1][1].get<double>(), -500.);
+  EXPECT_DOUBLE_EQ(rows[0][2].get<double>(), 25.);
+  EXPECT_DOUBLE_EQ(rows[1][3].get<double>(), 50.) << "3 of the last iteration's 6 samples";
+  EXPECT_DOUBLE_EQ(rows[0][3].get<double>(), 100. / 6.);
+  EXPECT_DOUBLE_EQ(rows[2][4].get<double>(), 100.);
+  EXPECT_DOUBLE_EQ(rows[3][5].get<double>(), 0.);
+  EXPECT_TRUE(tables.contains("defenderHeatMapsGoalSide"));
 }

@@ -57,13 +57,23 @@ namespace ReportStages
       {"written", Json::array()}, {"rollInLogs", 0}, {"perIteration", perIteration}};
   }
 
+  /**
+   * A defender's diagnosis on a 2 x 2 grid of 1000 mm cells: on the field 1 sample in each cell but
+   * the last policy's 3 in cell (1, 0); relative to the ball all 4 samples in cell (0, 1).
+   */
+  inline Json diagnosis(bool last)
+  {
+    return {{"cellSize", 1000}, {"columns", 2}, {"rows", 2}, {"onField", Json::array({Json::array({1, last ? 3 : 1}), Json::array({1, 1})})},
+      {"fromBall", Json::array({Json::array({0, 0}), Json::array({4, 0})})}, {"concededGoals", Json::array()}};
+  }
+
   /** An evaluate stage (normal mode) of the policies, the first the baseline. */
   inline Json evaluation(const std::vector<std::string>& files)
   {
     Json policies = Json::array();
     for(std::size_t p = 0; p < files.size(); ++p)
       policies.push_back({{"file", files[p]}, {"baseline", p == 0}, {"reward", interval(0.7 + 0.01 * p, 0.02)}, {"defenderInterceptions", 7.5}, {"teamInterceptions", 20.25},
-        {"goalsScored", 1}, {"goalsConceded", 2}, {"difference", p == 0 ? Json() : interval(0.01 * p, 0.02)}});
+        {"goalsScored", 1}, {"goalsConceded", 2}, {"difference", p == 0 ? Json() : interval(0.01 * p, 0.02)}, {"diagnosis", diagnosis(p + 1 == files.size())}});
     return {{"matches", 2}, {"seeds", Json::array({1, 2})}, {"scenarios", Json::array({"MCSDA", "DirectAttack"})}, {"policies", policies}, {"wallSeconds", 1}};
   }
 
@@ -85,7 +95,11 @@ namespace ReportStages
     write(directory / "stages/initialisation.json", headToHead(Json::array({configuration("init/mcsdaIteration300.cfg", 300, {{1, 2, 3}, {0, 0, 0}, {3, 4}, {1, 1}})})));
   }
 
-  /** The optional stages writeFolder leaves out: trainNone (2 iterations), expert, otherOpponent, curveInitialised, curveNone. */
+  /**
+   * The optional stages writeFolder leaves out: trainNone (2 iterations), expert, otherOpponent,
+   * curveInitialised, curveNone, and the goalSide preset's trainGoalSide, headToHeadGoalSide (iteration
+   * 100), expertGoalSide, otherOpponentGoalSide.
+   */
   inline void writeOptionalStages(const std::filesystem::path& directory)
   {
     write(directory / "stages/trainNone.json", train(2));
@@ -93,5 +107,10 @@ namespace ReportStages
       write(directory / "stages" / (std::string(stage) + ".json"), evaluation({"Config/Policies/mcsdaImitation.cfg", "out/mcsdaIteration100.cfg"}));
     write(directory / "stages/curveInitialised.json", evaluation({"init/mcsdaImitation.cfg", "init/mcsdaIteration50.cfg"}));
     write(directory / "stages/curveNone.json", evaluation({"none/mcsdaIteration0.cfg", "none/mcsdaIteration100.cfg"}));
+    // The second preset's stages (goalSide).
+    write(directory / "stages/trainGoalSide.json", train(3));
+    write(directory / "stages/headToHeadGoalSide.json", headToHead(Json::array({configuration("goal/mcsdaIteration100.cfg", 100)})));
+    for(const char* stage : {"expertGoalSide", "otherOpponentGoalSide"})
+      write(directory / "stages" / (std::string(stage) + ".json"), evaluation({"goal/mcsdaImitation.cfg", "goal/mcsdaIteration100.cfg"}));
   }
 }

@@ -12,6 +12,7 @@
 #include "Learning/Training/MCSDAParametersFile.h"
 #include "Learning/Training/Rollouts/RolloutBackend.h"
 #include <gtest/gtest.h>
+#include <fstream>
 
 using FrameworkTest::contains;
 using FrameworkTest::errorOf;
@@ -83,4 +84,62 @@ TEST(MCSDAParametersFileTest, TrainRejectsWhatMatchSearchRejects)
   std::string out, err;
   EXPECT_EQ(runCommand("train", {"--config", config.directory(), "--work", work / "training", "--policies", work / "policies", "--quiet"}, out, err), 2);
   EXPECT_TRUE(contains(err, message + "\n")) << err;
+}
+
+TEST(MCSDAParametersFileTest, PresetsReplaceOnlyTheirAttributes)
+{
+  const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
+  MCSDAParameters base, paper, goalSide;
+  ASSERT_TRUE(readMCSDAParameters(config, config + "/Learning/mcsda.cfg", base));
+  paper = goalSide = base;
+  ASSERT_TRUE(readMCSDAPreset(config, presetFile(config, "paper"), paper));
+  ASSERT_TRUE(readMCSDAPreset(config, presetFile(config, "goalSide"), goalSide));
+  // The paper's preset is mcsda.cfg: the same values, byte for byte as the checkpoint stores them.
+  EXPECT_EQ(paper.reward.ballProximity, 1.f);
+  EXPECT_EQ(paper.reward.goalSide, 0.f);
+  EXPECT_EQ(paper.horizon, base.horizon);
+  EXPECT_EQ(paper.backend, base.backend);
+  // goalSide changes the reward only.
+  EXPECT_EQ(goalSide.reward.ballProximity, 0.f);
+  EXPECT_EQ(goalSide.reward.goalSide, 1.f);
+  goalSide.reward = base.reward;
+  EXPECT_EQ(goalSide.horizon, base.horizon);
+  EXPECT_EQ(goalSide.simulations, base.simulations);
+  EXPECT_EQ(goalSide.iterations, base.iterations);
+  EXPECT_EQ(goalSide.backend, base.backend);
+  EXPECT_EQ(goalSide.opponentScenario, base.opponentScenario);
+  EXPECT_EQ(goalSide.decisionPeriod, base.decisionPeriod);
+  EXPECT_EQ(presetNames(config), (std::vector<std::string>{"goalSide", "paper"}));
+  EXPECT_EQ(presetFile(config, "goalSide"), config + "/Learning/Presets/goalSide.cfg");
+  EXPECT_EQ(presetFile(config, "my/own.cfg"), "my/own.cfg");
+}
+
+TEST(MCSDAParametersFileTest, BadPresetsAreBlamedOnTheirLines)
+{
+  TemporaryFolder folder;
+  const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
+  const auto presetError = [&](const std::string& text) {
+    const std::string file = folder / "preset.cfg";
+    std::ofstream(file, std::ios::binary) << text;
+    MCSDAParameters parameters;
+    EXPECT_TRUE(readMCSDAParameters(config, config + "/Learning/mcsda.cfg", parameters));
+    return errorOf<ConfigError>([&] { readMCSDAPreset(config, file, parameters); });
+  };
+  const std::string file = folder / "preset.cfg";
+  EXPECT_EQ(presetError("// a comment\nhorizon = 0;\n"), file + ":2: attribute 'horizon': 0 must be >= 1");
+  EXPECT_EQ(presetError("horizon = 3;\nhorizont = 4;\n"), file + ":2: unknown attribute 'horizont'");
+  // A record is read whole: a reward with one term is an error, not a half-changed reward.
+  EXPECT_TRUE(contains(presetError("reward = {goalSide = 1;};\n"), "missing attribute 'reward.ballProximity'"));
+  EXPECT_TRUE(contains(presetError("backend = bogus;\n"), file + ":1: attribute 'backend': 'bogus' must be one of: "));
+  MCSDAParameters parameters;
+  EXPECT_FALSE(readMCSDAPreset(config, folder / "none.cfg", parameters));
+}
+
+TEST(MCSDAParametersFileTest, TrainNamesTheKnownPresets)
+{
+  TemporaryFolder work;
+  std::string out, err;
+  EXPECT_EQ(runCommand("train", {"--preset", "nosuch", "--work", work / "training", "--quiet"}, out, err), 2);
+  EXPECT_TRUE(contains(err, "mcsda train: no preset 'nosuch' (")) << err;
+  EXPECT_TRUE(contains(err, "there are: goalSide, paper)")) << err;
 }

@@ -68,7 +68,7 @@ namespace
 TEST(BehaviorParameterRulesTest, ShippedScenariosPassTheRules)
 {
   const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config";
-  for(const char* scenario : {"Default", "DirectAttack", "PassingAttack", "MCSDA"})
+  for(const char* scenario : {"Default", "DirectAttack", "PassingAttack", "DeepDefense", "HighPress", "MCSDA"})
     EXPECT_EQ(behaviorError(config, scenario), "") << scenario;
   EXPECT_EQ(teamBehaviorError(config), "");
 }

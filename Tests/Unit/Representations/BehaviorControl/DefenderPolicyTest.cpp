@@ -110,7 +110,7 @@ TEST(DefenderPolicyTest, CheckRefusesNonFiniteThresholdsUnknownActionsAndFeature
   EXPECT_EQ(policy.check(), "tree 0 node 0: feature -2 does not exist (-1 for a leaf, 0 .. 5)");
 }
 
-TEST(DefenderPolicyTest, ReadsFromCfgAndTheShippedPolicyIsValid)
+TEST(DefenderPolicyTest, ReadsFromCfgAndTheHandWrittenPolicyIsValid)
 {
   InMapString stream("name = \"t\"; iteration = 3; trees = [{nodes = [{feature = 2; threshold = 100; below = 1; above = 2; action = stand;},"
                      "{feature = -1; threshold = 0; below = 0; above = 0; action = moveDown;}, {feature = -1; threshold = 0; below = 0; above = 0; action = moveUp;}];}];",
@@ -121,10 +121,10 @@ TEST(DefenderPolicyTest, ReadsFromCfgAndTheShippedPolicyIsValid)
   EXPECT_EQ(policy.decide(state(0, 0, 50, 0)), DefenderAction::moveDown);
   EXPECT_EQ(policy.decide(state(0, 0, 150, 0)), DefenderAction::moveUp);
 
-  InMapFile shipped(std::string(MCSDA_SOURCE_DIR) + "/Config/Policies/mcsdaDefender.cfg");
-  ASSERT_TRUE(shipped.exists());
+  InMapFile handWritten(std::string(MCSDA_SOURCE_DIR) + "/Tests/Data/Policies/handWritten.cfg");
+  ASSERT_TRUE(handWritten.exists());
   DefenderPolicy starting;
-  shipped >> starting;
+  handWritten >> starting;
   EXPECT_EQ(starting.check(), "");
   EXPECT_EQ(starting.decide(state(-2000, 0, 0, 2000)), DefenderAction::moveLeft) << "keeps level with the ball";
   EXPECT_EQ(starting.decide(state(-2000, 0, 0, -2000)), DefenderAction::moveRight);

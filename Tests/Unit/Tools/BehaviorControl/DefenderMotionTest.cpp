@@ -11,7 +11,9 @@
 #include "Unit/Learning/Training/TrainingTestSupport.h"
 #include "Learning/Training/Rollouts/FullSimulator/FullSimulatorRollout.h"
 #include "Tools/BehaviorControl/DefenderMotion.h"
+#include "Unit/ModifiedConfig.h"
 #include <gtest/gtest.h>
+#include <filesystem>
 #include <set>
 
 using namespace TrainingTestSupport;
@@ -52,10 +54,14 @@ TEST(DefenderMotionTest, TheCardAndAFullSimulatorRolloutWalkTheSameWayForTheSame
   const float xLine = model().field.xPosOpponentGroundLine, yLine = model().field.yPosLeftSideline;
   std::set<int> actionsSeen;
   int standing = 0;
+  // The hand-written policy stands in some of these states (the shipped one hardly ever stands).
+  const ModifiedConfig config;
+  std::filesystem::copy_file(std::string(MCSDA_SOURCE_DIR) + "/Tests/Data/Policies/handWritten.cfg", config.file("Policies/mcsdaDefender.cfg"),
+    std::filesystem::copy_options::overwrite_existing);
   for(const Pose2f& pose : {Pose2f(0.f, -2000.f, 0.f), Pose2f(pi_2, -3000.f, 1000.f), Pose2f(-2.5f, -xLine + 150.f, -yLine + 150.f), Pose2f(0.3f, -1000.f, yLine - 100.f)})
     for(const Vector2f& ball : {Vector2f(0.f, 2000.f), Vector2f(-3500.f, 300.f), Vector2f(-500.f, -2500.f), Vector2f(2000.f, 0.f), Vector2f(pose.translation.x() + 1500.f, pose.translation.y() + 50.f)})
     {
-      BaselineRobot defender(2, "MCSDA");
+      BaselineRobot defender(2, "MCSDA", config.directory());
       defender.setPose(pose);
       defender.seeBall(ball);
       defender.play();
