@@ -137,7 +137,7 @@ set_tests_properties(Plugin.InstallIntoTree PROPERTIES PASS_REGULAR_EXPRESSION "
 
 # ---- mcsda learn and mcsda policy info (Docs/MCSDA.md, Classifiers) ----
 add_test(NAME App.PolicyInfoShippedPolicy COMMAND mcsda policy info ${CMAKE_SOURCE_DIR}/Config/Policies/mcsdaDefender.cfg)
-set_tests_properties(App.PolicyInfoShippedPolicy PROPERTIES PASS_REGULAR_EXPRESSION "iteration: 500\ntrees: 1\nnodes: [0-9]+.*check: valid")
+set_tests_properties(App.PolicyInfoShippedPolicy PROPERTIES PASS_REGULAR_EXPRESSION "iteration: 500\ntrees: 10\nnodes: [0-9]+.*goal-line offset [0-9]+.*check: valid")
 add_test(NAME App.PolicyInfoRejectsMalformed COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)
 set_tests_properties(App.PolicyInfoRejectsMalformed PROPERTIES PASS_REGULAR_EXPRESSION "malformed.cfg:8: .*jump")
 add_test(NAME App.PolicyInfoRejectsMalformedExitsNonZero COMMAND mcsda policy info ${CMAKE_CURRENT_SOURCE_DIR}/Data/Policies/malformed.cfg)

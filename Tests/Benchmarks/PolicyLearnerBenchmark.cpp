@@ -68,7 +68,7 @@ namespace
     std::size_t i = 0;
     for(auto _ : state)
     {
-      benchmark::DoNotOptimize(policy.decide(data[i].features));
+      benchmark::DoNotOptimize(policy.decide(data[i].features, Vector2f(-4500.f, 0.f) /* any goal exercises the goal-line features */));
       i = (i + 1) % data.size();
     }
   }

@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     const DefenderPolicy policy = PolicyFile::read(path);
     for(const DefenderFeatures& state : statesAround(policy))
-      policy.decide(state);
+      policy.decide(state, Vector2f(-4500.f, 0.f) /* any goal exercises the goal-line features */);
     FuzzInput::report("policy: " + std::to_string(policy.trees.size()) + " trees");
   }
   catch(const ConfigError& error)

@@ -22,7 +22,7 @@ namespace
       const TrainerCheckpoint checkpoint = TrainerCheckpointFile::decode(bytes, "fuzz.ckp");
       const std::string problem = checkpoint.policy.check();
       if(problem.empty() && !checkpoint.dataset.empty())
-        checkpoint.policy.decide(checkpoint.dataset.front().features);
+        checkpoint.policy.decide(checkpoint.dataset.front().features, Vector2f(-4500.f, 0.f) /* any goal exercises the goal-line features */);
       FuzzInput::report("checkpoint: iteration " + std::to_string(checkpoint.iteration) + ", " + std::to_string(checkpoint.dataset.size()) + " samples, policy " + (problem.empty() ? "valid" : problem));
     }
     catch(const DatasetError& error)

@@ -14,6 +14,7 @@
 #include "HeadToHeadReport.h"
 #include "Progress.h"
 #include "Results.h"
+#include "Scenarios.h"
 #include "Learning/Evaluation/PolicyEvaluation.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDAParametersFile.h"
@@ -47,8 +48,10 @@ namespace
     MatchSetup setup;
     std::vector<std::string> policies;
     std::string baseline, config, json;
+    std::string baselineLearner; /**< The learner scenario of the baseline's matches ("" the same as the policies'). */
     int matches = 20, threads = 2;
-    bool quiet = false, search = false, headToHead = false, traces = false;
+    bool quiet = false, search = false, playSearch = false, headToHead = false, traces = false;
+    std::string preset; /**< For the searches: a preset over mcsda.cfg ("" none). */
     bool heldOut = false;
   };
 
@@ -119,14 +122,31 @@ namespace
       std::cerr << Messages::unreadable(parametersFile) << "\n";
       return CommandLine::badInput;
     }
+    const std::string preset = options.preset.empty() ? "" : presetFile(options.setup.configDirectory, options.preset);
+    if(options.search && !preset.empty() && !readMCSDAPreset(options.setup.configDirectory, preset, searchParameters))
+    {
+      std::cerr << "mcsda evaluate: no preset '" << options.preset << "' (" << Messages::unreadable(preset) << ")\n";
+      return CommandLine::badInput;
+    }
     std::vector<std::uint64_t> seeds;
     for(int s = 0; s < options.matches; ++s)
       seeds.push_back(options.setup.seed + static_cast<std::uint64_t>(s));
     const auto start = std::chrono::steady_clock::now();
     Progress progress(options.quiet);
-    const auto results = PolicyEvaluation::play(
-      options.setup, model, policies, seeds, options.threads, [&](std::size_t done, std::size_t total) { progress.show(Figures::format("match %zu of %zu", done, total)); },
-      options.search ? &searchParameters : nullptr);
+    const auto show = [&](std::size_t done, std::size_t total) { progress.show(Figures::format("match %zu of %zu", done, total)); };
+    std::vector<std::vector<PolicyMatchResult>> results;
+    if(options.baselineLearner.empty())
+      results = PolicyEvaluation::play(options.setup, model, policies, seeds, options.threads, show, options.search ? &searchParameters : nullptr, options.playSearch);
+    else
+    {
+      // The baseline's matches in the other learner scenario, the same seeds: still paired per seed.
+      MatchSetup baselineSetup = options.setup;
+      baselineSetup.scenarios[0] = options.baselineLearner;
+      results = PolicyEvaluation::play(baselineSetup, model, {policies[0]}, seeds, options.threads, show, options.search ? &searchParameters : nullptr, options.playSearch);
+      const std::vector<DefenderPolicy> others(policies.begin() + 1, policies.end());
+      for(auto& policyResults : PolicyEvaluation::play(options.setup, model, others, seeds, options.threads, show, options.search ? &searchParameters : nullptr, options.playSearch))
+        results.push_back(std::move(policyResults));
+    }
     progress.finish();
 
     Results out(options.json);
@@ -139,7 +159,7 @@ namespace
     {
       const Summary summary = summarise(results[p], results[0]);
       const std::string file = p == 0 ? baselineFile : options.policies[p - 1];
-      printRow(out, p == 0 ? file + " (baseline)" : file, summary, p == 0, options.search);
+      printRow(out, p == 0 ? file + (options.baselineLearner.empty() ? " (baseline)" : " (baseline, " + options.baselineLearner + ")") : file, summary, p == 0, options.search);
       nlohmann::json row = {{"file", file}, {"baseline", p == 0}, {"reward", IntervalOutput::json(summary.reward)}, {"defenderInterceptions", summary.defenderInterceptions},
         {"teamInterceptions", summary.teamInterceptions}, {"goalsScored", summary.scored}, {"goalsConceded", summary.conceded},
         {"difference", p == 0 ? nlohmann::json(nullptr) : IntervalOutput::json(summary.difference)},
@@ -172,6 +192,8 @@ namespace
     if(clipped)
       out.print("*: the t-interval passes a bound of the quantity and is clipped to it (reward [%g, %g], difference [%g, %g])\n", PolicyEvaluation::rewardBounds.lowest,
         PolicyEvaluation::rewardBounds.highest, PolicyEvaluation::rewardDifferenceBounds.lowest, PolicyEvaluation::rewardDifferenceBounds.highest);
+    if(options.playSearch)
+      out.print("--play-search: every defender played its searches' best actions, not its policy's (online MCSDA)\n");
     if(options.search)
       out.print("follows: of the defender's decisions searched (each feasible action by K rollouts), the share in which it chose the best action\n");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -187,6 +209,12 @@ namespace
       options.setup.scenarios[1] = "MCSDA";
     if(!CommonOptions::completeMatchSetup("mcsda evaluate", options.config, options.setup))
       return CommandLine::badInput;
+    const std::string unknown = options.baselineLearner.empty() ? "" : Scenarios::unknown(options.setup.configDirectory, {options.baselineLearner});
+    if(!unknown.empty())
+    {
+      std::cerr << "mcsda evaluate: --baseline-learner: " << unknown << "\n";
+      return CommandLine::badInput;
+    }
     if(!CommonOptions::checkHeldOut("mcsda evaluate", options.heldOut, options.setup.configDirectory, CommonOptions::seriesSeeds(options.setup.seed, options.matches)))
       return CommandLine::badInput;
     if(!options.headToHead)
@@ -202,6 +230,10 @@ namespace
     CommandLine::describe(app, description);
     app.add_option("POLICY", options->policies, "the policy files to compare with the baseline")->required();
     app.add_option("--baseline", options->baseline, "the baseline policy (default CONFIG/Policies/mcsdaImitation.cfg, the imitation policy)")->type_name("FILE");
+    CLI::Option* const baselineLearner = app.add_option("--baseline-learner", options->baselineLearner,
+                                              "play the baseline's matches with this learner scenario instead, on the same seeds (e.g. Default: its defender plays "
+                                              "BaselineDefenderCard, and the baseline policy is loaded but not played)")
+                                           ->type_name("SCENARIO");
     CommonOptions::addMatches(app, options->matches);
     CommonOptions::addSeed(app, options->setup.seed);
     CommonOptions::addHeldOut(app, options->heldOut);
@@ -212,11 +244,20 @@ namespace
     CLI::Option* const headToHead = app.add_flag("--head-to-head", options->headToHead,
       "the paper's protocol: the learner's team (defender: POLICY) against the baseline's team (defender: the baseline policy), each seed played with the sides "
       "swapped; --opponent defaults to MCSDA and --matches counts seeds (2N matches per POLICY)");
+    baselineLearner->excludes(headToHead);
     app.add_flag("--traces", options->traces, "with --head-to-head: each defender's reward per second of play in the JSON (perMatch[].learner/baseline.trace)")->needs(headToHead);
     app.add_flag("--search", options->search,
          "also search every decision of the defender as the trainer does (K rollouts per feasible action, CONFIG/Learning/mcsda.cfg) and show how often the policy chose "
          "the search's best action (column 'follows'); the matches stay the same")
       ->excludes(headToHead);
+    CLI::Option* const search = app.get_option("--search");
+    app.add_flag("--play-search", options->playSearch,
+         "with --search: the defender plays each search's best action instead of its policy's (online MCSDA: what the labels would give if the policy learned them "
+         "perfectly; the policy still plays the rollouts after their first step)")
+      ->needs(search);
+    app.add_option("--preset", options->preset, "with --search: the trainer's preset the searches use (as mcsda train --preset), e.g. goalSide for its reward")
+      ->needs(search)
+      ->type_name("NAME");
     CommonOptions::addJson(app, options->json);
     CommonOptions::addConfig(app, options->config);
     CommonOptions::addQuiet(app, options->quiet);

@@ -7,6 +7,8 @@
 
 #include "CommandLine.h"
 #include "CommonOptions.h"
+#include "Learning/Policy/OwnGoal.h"
+#include "Learning/Training/MCSDAParameters.h"
 #include "Results.h"
 #include "Learning/Classifiers/Classifier.h"
 #include "Learning/Classifiers/CrossValidation.h"
@@ -30,7 +32,7 @@ namespace
   struct Options
   {
     PolicyLearnerSettings settings;
-    std::string dataset, out = "mcsdaImitation.cfg", json, classifier = "tree";
+    std::string dataset, out = "mcsdaImitation.cfg", json, classifier = "tree", features = "paper", config;
     bool compare = false;
     int folds = 10;
   };
@@ -72,8 +74,8 @@ namespace
     const std::vector<DefenderAction::Action> predicted = classifier.predict(samples);
     std::size_t agree = 0;
     for(std::size_t i = 0; i < samples.size(); ++i)
-      agree += policy.decide(samples[i].features) == predicted[i];
-    const PolicyScore score = scorePolicy(policy, samples);
+      agree += policy.decide(samples[i].features, options.settings.ownGoal) == predicted[i];
+    const PolicyScore score = scorePolicy(policy, samples, options.settings.ownGoal);
     const PolicyStructure structure = policyStructure(policy);
     PolicyFile::write(options.out, policy);
     Results out(options.json);
@@ -96,6 +98,8 @@ namespace
       return CommandLine::badInput;
     }
     return CommandLine::runLoading("mcsda learn", [&] {
+      options.settings.goalLineFeatures = options.features == FeatureSets::goalLine;
+      options.settings.ownGoal = configuredOwnGoal(CommonOptions::configDirectory(options.config));
       const std::vector<DefenderSample> samples = DefenderDataset::read(options.dataset);
       if(samples.size() < (options.compare ? static_cast<std::size_t>(options.folds) : 1u))
       {
@@ -123,6 +127,11 @@ namespace
     app.add_option("--trees", options->settings.trees, "forest size")->check(CommonOptions::range(1, 1000))->capture_default_str()->type_name("N");
     app.add_option("--depth", options->settings.maxDepth, "maximum depth")->check(CommonOptions::range(1, 30))->capture_default_str()->type_name("D");
     app.add_option("--min-samples", options->settings.minSampleCount, "smallest node to split")->check(CommonOptions::range(1))->capture_default_str()->type_name("M");
+    app.add_option("--features", options->features, "paper (the paper's six) or goalLine (also the robot's place relative to the line from the own goal to the ball; Docs/MCSDA.md)")
+      ->check(CLI::IsMember({std::string(FeatureSets::paper), std::string(FeatureSets::goalLine)}))
+      ->capture_default_str()
+      ->type_name("SET");
+    CommonOptions::addConfig(app, options->config);
     CommonOptions::addJson(app, options->json);
     return [options](const std::vector<std::string>&) { return run(*options); };
   }

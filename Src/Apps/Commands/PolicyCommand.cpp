@@ -6,6 +6,7 @@
 
 #include "CommandLine.h"
 #include "CommonOptions.h"
+#include "Learning/Policy/OwnGoal.h"
 #include "Results.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Policy/PolicyJson.h"
@@ -20,11 +21,12 @@ namespace
     "iteration, trees, nodes, leaves, maximum depth, how often each feature is tested, the actions of its\n"
     "leaves and its structure check. A malformed or invalid file gives FILE:LINE: messages.\n";
 
-  const char* const featureNames[DefenderFeatures::count] = {"robot x", "robot y", "ball x", "ball y", "ball vx", "ball vy"};
+  const char* const featureNames[DefenderFeatures::goalLineCount] = {"robot x", "robot y", "ball x", "ball y", "ball vx", "ball vy", "goal-line offset", "goal-line fraction",
+    "robot - ball x", "robot - ball y"};
 
   struct Options
   {
-    std::string file, dataset, json;
+    std::string file, dataset, json, config;
   };
 
   void printInfo(Results& out, const std::string& file, const DefenderPolicy& policy, const PolicyStructure& structure, const std::string& problem)
@@ -32,7 +34,7 @@ namespace
     out.print("%s\nname: %s\niteration: %d\ntrees: %d\nnodes: %d\nleaves: %d\nmax depth: %d\n", file.c_str(), policy.name.c_str(), policy.iteration, structure.trees, structure.nodes,
       structure.leaves, structure.maxDepth);
     out.print("feature uses:");
-    for(int f = 0; f < DefenderFeatures::count; ++f)
+    for(int f = 0; f < (policy.usesGoalLine() ? DefenderFeatures::goalLineCount : DefenderFeatures::count); ++f)
       out.print("%s %s %d", f ? "," : "", featureNames[f], structure.featureUses[f]);
     out.print("\nleaf actions:");
     for(int a = 0; a < DefenderAction::numOfActions; ++a)
@@ -65,7 +67,7 @@ namespace
         {"check", problem.empty() ? "valid" : problem}};
       if(!options.dataset.empty())
       {
-        const PolicyScore score = scorePolicy(policy, DefenderDataset::read(options.dataset));
+        const PolicyScore score = scorePolicy(policy, DefenderDataset::read(options.dataset), configuredOwnGoal(CommonOptions::configDirectory(options.config)));
         printScore(out, options.dataset, score);
         json["dataset"] = options.dataset;
         json["score"] = PolicyJson::score(score);
@@ -84,6 +86,7 @@ namespace
     infoCommand->add_option("FILE", options->file, "the policy file")->required();
     infoCommand->add_option("--dataset", options->dataset, "also its accuracy and confusion matrix on a dataset (mcsda collect) and the mean time of one decision")->type_name("FILE");
     CommonOptions::addJson(*infoCommand, options->json);
+    CommonOptions::addConfig(*infoCommand, options->config);
     return [options](const std::vector<std::string>&) { return info(*options); };
   }
 }

@@ -17,17 +17,21 @@ struct Classifier::Model
   cv::Ptr<cv::ml::StatModel> model;
   cv::Mat mean, scale; /**< Standardisation (k-NN and MLP only): (x - mean) * scale. */
   int neighbours = 5;
+  bool goalLineFeatures = false;
+  Vector2f ownGoal = Vector2f::Zero();
 };
 
 namespace
 {
-  cv::Mat featureMatrix(const std::vector<DefenderSample>& samples)
+  /** The paper's six features per sample, or all ten with the goal-line features. */
+  cv::Mat featureMatrix(const std::vector<DefenderSample>& samples, bool goalLineFeatures, const Vector2f& ownGoal)
   {
-    cv::Mat matrix(static_cast<int>(samples.size()), DefenderFeatures::count, CV_32F);
+    const int columns = goalLineFeatures ? DefenderFeatures::goalLineCount : DefenderFeatures::count;
+    cv::Mat matrix(static_cast<int>(samples.size()), columns, CV_32F);
     for(int i = 0; i < matrix.rows; ++i)
     {
-      const DefenderFeatureValues values = samples[i].features.values();
-      for(int j = 0; j < DefenderFeatures::count; ++j)
+      const DefenderFeatureVector values = samples[i].features.goalLineValues(ownGoal);
+      for(int j = 0; j < columns; ++j)
         matrix.at<float>(i, j) = values[j];
     }
     return matrix;
@@ -47,8 +51,8 @@ namespace
     cv::Mat labels(features.rows, 1, CV_32S);
     for(int i = 0; i < features.rows; ++i)
       labels.at<int>(i) = samples[i].action;
-    cv::Mat varType(DefenderFeatures::count + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
-    varType.at<uchar>(DefenderFeatures::count) = cv::ml::VAR_CATEGORICAL;
+    cv::Mat varType(features.cols + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
+    varType.at<uchar>(features.cols) = cv::ml::VAR_CATEGORICAL;
     switch(settings.kind)
     {
       case ClassifierKind::decisionTree:
@@ -88,7 +92,7 @@ namespace
         for(int i = 0; i < features.rows; ++i)
           targets.at<float>(i, samples[i].action) = 1.f;
         cv::Ptr<cv::ml::ANN_MLP> mlp = cv::ml::ANN_MLP::create();
-        mlp->setLayerSizes(std::vector<int>{DefenderFeatures::count, settings.hiddenUnits, DefenderAction::numOfActions});
+        mlp->setLayerSizes(std::vector<int>{features.cols, settings.hiddenUnits, DefenderAction::numOfActions});
         mlp->setActivationFunction(cv::ml::ANN_MLP::SIGMOID_SYM, 1., 1.);
         mlp->setTrainMethod(cv::ml::ANN_MLP::RPROP);
         mlp->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 300, 1e-4));
@@ -106,7 +110,9 @@ Classifier::Classifier(const std::vector<DefenderSample>& samples, const PolicyL
     throw std::invalid_argument("no samples to train on");
   model->kind = settings.kind;
   model->neighbours = settings.neighbours;
-  cv::Mat features = featureMatrix(samples);
+  model->goalLineFeatures = settings.goalLineFeatures;
+  model->ownGoal = settings.ownGoal;
+  cv::Mat features = featureMatrix(samples, model->goalLineFeatures, model->ownGoal);
   if(!isExportable(settings.kind))
   {
     cv::Mat deviation;
@@ -135,7 +141,7 @@ std::vector<DefenderAction::Action> Classifier::predict(const std::vector<Defend
   std::vector<DefenderAction::Action> actions(samples.size(), DefenderAction::stand);
   if(samples.empty())
     return actions;
-  cv::Mat features = featureMatrix(samples);
+  cv::Mat features = featureMatrix(samples, model->goalLineFeatures, model->ownGoal);
   if(!model->mean.empty())
     standardise(features, model->mean, model->scale);
   cv::Mat results;

@@ -23,6 +23,8 @@ struct PolicyLearnerSettings
   int activeFeatures = 0; /**< Forest: features tried per split; 0: the square root of their number. */
   int neighbours = 5; /**< k-NN only. */
   int hiddenUnits = 32; /**< MLP only: the size of its one hidden layer. */
+  bool goalLineFeatures = false; /**< Also the goal-line features 6 .. 9 (DefenderFeatures::goalLineValues), not only the paper's six. */
+  Vector2f ownGoal = Vector2f::Zero(); /**< With goalLineFeatures: the own goal's centre (field frame). */
   std::uint64_t seed = 1;
 };
 

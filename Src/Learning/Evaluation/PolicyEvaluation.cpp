@@ -7,13 +7,14 @@
 #include "Learning/Training/LearnerPolicy.h"
 #include "Simulation/Match/MatchSeries.h"
 #include "Learning/SearchLog/SearchSummary.h"
+#include "Representations/BehaviorControl/DefenderAction.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 
-PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search)
+PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search, bool playSearch)
 {
   const int learner = model.robotIndex(0, model.match.defenderNumber);
   if(learner < 0)
@@ -28,7 +29,11 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
     for(searcher.beforeStep(match); match.step(); searcher.beforeStep(match))
       for(const MatchLogSearch& decision : searcher.searchLastStep(match))
         if(decision.robot == learner)
+        {
           summary.add(decision);
+          if(playSearch)
+            match.robot(learner).process().get<DefenderAction>("DefenderAction").chosenAction = static_cast<DefenderAction::Action>(decision.best);
+        }
     result.decisions = static_cast<int>(summary.decisions);
     result.followed = static_cast<int>(summary.followed);
   }
@@ -48,7 +53,7 @@ PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel
 }
 
 std::vector<std::vector<PolicyMatchResult>> PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const std::vector<DefenderPolicy>& policies,
-  const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(std::size_t, std::size_t)>& progress, const MCSDAParameters* search)
+  const std::vector<std::uint64_t>& seeds, int threads, const std::function<void(std::size_t, std::size_t)>& progress, const MCSDAParameters* search, bool playSearch)
 {
   std::vector<std::vector<PolicyMatchResult>> results(policies.size(), std::vector<PolicyMatchResult>(seeds.size()));
   const std::size_t total = policies.size() * seeds.size();
@@ -57,7 +62,7 @@ std::vector<std::vector<PolicyMatchResult>> PolicyEvaluation::play(const MatchSe
   MatchSeries::runInParallel(total, threads, [&](std::size_t job) {
     MatchSetup one = setup;
     one.seed = seeds[job % seeds.size()];
-    results[job / seeds.size()][job % seeds.size()] = play(one, model, policies[job / seeds.size()], search);
+    results[job / seeds.size()][job % seeds.size()] = play(one, model, policies[job / seeds.size()], search, playSearch);
     std::lock_guard<std::mutex> lock(mutex);
     ++done;
     if(progress)

@@ -57,12 +57,17 @@ struct QuantityBounds
 
 namespace PolicyEvaluation
 {
-  /** Plays one match of setup (first team: the learner) with the learner defender's policy replaced; with search, its decisions are searched. */
-  PolicyMatchResult play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search = nullptr);
+  /**
+   * Plays one match of setup (first team: the learner) with the learner defender's policy replaced;
+   * with search, its decisions are searched, and with playSearch it plays each search's best action
+   * instead of its policy's (from the frame after the decision: online MCSDA; the policy still plays
+   * the rollouts after their first step).
+   */
+  PolicyMatchResult play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search = nullptr, bool playSearch = false);
 
   /** results[p][s]: policy p in the match of seeds[s], played on `threads` threads (results do not depend on it). */
   std::vector<std::vector<PolicyMatchResult>> play(const MatchSetup& setup, const SimModel& model, const std::vector<DefenderPolicy>& policies, const std::vector<std::uint64_t>& seeds,
-    int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {}, const MCSDAParameters* search = nullptr);
+    int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {}, const MCSDAParameters* search = nullptr, bool playSearch = false);
 
   /** The defender's average normalised reward (Eq. 2) is within [0, 1]. */
   constexpr QuantityBounds rewardBounds = {0.0, 1.0};

@@ -25,6 +25,7 @@ std::string PolicyFile::text(const DefenderPolicy& policy)
     " trees, " + std::to_string(nodes) +
     " nodes.\n"
     "// Features: 0 robot x, 1 robot y, 2 ball x, 3 ball y, 4 ball vx, 5 ball vy (own field frame, mm, mm/s).\n" +
+    (policy.usesGoalLine() ? "// Goal-line features: 6 offset from the line from the own goal centre to the ball (mm, left +), 7 fraction along it, 8 robot - ball x, 9 y (mm).\n" : "") +
     stream.text();
 }
 

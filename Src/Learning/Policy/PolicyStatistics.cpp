@@ -35,7 +35,7 @@ PolicyStructure policyStructure(const DefenderPolicy& policy)
   return structure;
 }
 
-PolicyScore scorePolicy(const DefenderPolicy& policy, const std::vector<DefenderSample>& samples)
+PolicyScore scorePolicy(const DefenderPolicy& policy, const std::vector<DefenderSample>& samples, const Vector2f& ownGoal)
 {
   PolicyScore score;
   if(samples.empty())
@@ -53,7 +53,7 @@ PolicyScore scorePolicy(const DefenderPolicy& policy, const std::vector<Defender
   do
   {
     for(std::size_t i = 0; i < samples.size(); ++i)
-      decided[i] = policy.decide(samples[i].features);
+      decided[i] = policy.decide(samples[i].features, ownGoal);
     decisions += static_cast<long long>(samples.size());
     elapsed = cpuSeconds() - start;
   } while(elapsed < 0.02);

@@ -17,7 +17,7 @@ struct PolicyStructure
   int nodes = 0;
   int leaves = 0;
   int maxDepth = 0; /**< Edges from a root to its deepest leaf (a lone leaf: 0). */
-  std::array<int, DefenderFeatures::count> featureUses = {}; /**< Inner nodes per feature. */
+  std::array<int, DefenderFeatures::goalLineCount> featureUses = {}; /**< Inner nodes per feature (6 .. 9: the goal-line features). */
   std::array<int, DefenderAction::numOfActions> leafActions = {}; /**< Leaves per action. */
 };
 
@@ -34,5 +34,5 @@ struct PolicyScore
 /** The structure of a policy that passes DefenderPolicy::check(). */
 PolicyStructure policyStructure(const DefenderPolicy& policy);
 
-/** The policy's decisions on the samples against their labels, and the time they take. */
-PolicyScore scorePolicy(const DefenderPolicy& policy, const std::vector<DefenderSample>& samples);
+/** The policy's decisions on the samples against their labels (ownGoal: the own goal's centre, for the goal-line features), and the time they take. */
+PolicyScore scorePolicy(const DefenderPolicy& policy, const std::vector<DefenderSample>& samples, const Vector2f& ownGoal);

@@ -23,6 +23,13 @@ namespace RollInStarts
   constexpr const char* snapshotBank = "snapshotBank"; /**< Each roll-in starts from a copy of a snapshot of the bank (SnapshotBank.h). */
 }
 
+/** The values of features: the state features the classifier learns on (DefenderFeatures.h). */
+namespace FeatureSets
+{
+  constexpr const char* paper = "paper"; /**< The paper's six. */
+  constexpr const char* goalLine = "goalLine"; /**< Also the goal-line features 6 .. 9. */
+}
+
 STREAMABLE(MCSDAParameters,
 {
   /** From defenderActionProvider.cfg: the length of a step, ms (the defender's decision period). */
@@ -54,4 +61,5 @@ STREAMABLE(MCSDAParameters,
   (int) trees, /**< Forest only. */
   (int) maxDepth,
   (int) minSampleCount, /**< A node with fewer samples is not split. */
+  (std::string) features, /**< paper or goalLine (FeatureSets). */
 });

@@ -52,6 +52,7 @@ namespace
     rules.atLeast("trees", parameters.trees, 1);
     rules.atLeast("maxDepth", parameters.maxDepth, 1);
     rules.atLeast("minSampleCount", parameters.minSampleCount, 1);
+    rules.oneOf("features", parameters.features, {FeatureSets::paper, FeatureSets::goalLine});
   }
 }
 

@@ -7,6 +7,7 @@
 #include "SearchRecord.h"
 #include "TrainingDescription.h"
 #include "Learning/SearchLog/SearchLog.h"
+#include "Modules/BehaviorControl/DefenderActionProvider/DefenderActionProvider.h"
 #include "Simulation/Match/MatchLogPaths.h"
 #include "Simulation/World/RandomStreams.h"
 #include "Simulation/World/SimRandom.h"
@@ -15,7 +16,7 @@
 #include <chrono>
 #include <stdexcept>
 
-MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads, TrainingInit init) : model(model), parameters(parameters), initialisation(init), learner(learnerSettings(parameters, seed)), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads), threads(threads), bank(rollIn, this->parameters)
+MCSDATrainer::MCSDATrainer(const SimModel& model, const std::string& configDirectory, const MCSDAParameters& parameters, std::uint64_t seed, int threads, TrainingInit init) : model(model), parameters(parameters), initialisation(init), learner(learnerSettings(parameters, seed, DefenderActionProvider::ownGoal(model.field))), rollIn(model, configDirectory, this->parameters), evaluator(model, this->parameters, threads), threads(threads), bank(rollIn, this->parameters)
 {
   state.seed = seed;
   rollIn.takeMatchSnapshots(evaluator.needsMatchSnapshots());
@@ -30,7 +31,7 @@ std::string MCSDATrainer::description(const std::vector<DefenderSample>& demonst
   return TrainingDescription::describe(parameters, evaluator.backendParameters(), Crc32::compute(bytes.data(), bytes.size() - 4));
 }
 
-PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed)
+PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed, const Vector2f& ownGoal)
 {
   PolicyLearnerSettings settings;
   settings.kind = classifierKind(parameters.classifier);
@@ -39,6 +40,8 @@ PolicyLearnerSettings MCSDATrainer::learnerSettings(const MCSDAParameters& param
   settings.trees = parameters.trees;
   settings.maxDepth = parameters.maxDepth;
   settings.minSampleCount = parameters.minSampleCount;
+  settings.goalLineFeatures = parameters.features == FeatureSets::goalLine;
+  settings.ownGoal = ownGoal;
   settings.seed = seed;
   return settings;
 }

@@ -97,7 +97,7 @@ public:
   std::string description(const std::vector<DefenderSample>& demonstrations) const;
 
   /** The classifier settings of the parameters. Throws std::invalid_argument for a classifier that is not exportable. */
-  static PolicyLearnerSettings learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed);
+  static PolicyLearnerSettings learnerSettings(const MCSDAParameters& parameters, std::uint64_t seed, const Vector2f& ownGoal);
 
 private:
   void retrain();

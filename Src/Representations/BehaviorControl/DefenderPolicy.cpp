@@ -8,16 +8,16 @@
 #include <array>
 #include <cmath>
 
-DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features) const
+DefenderAction::Action DefenderPolicy::decide(const DefenderFeatures& features, const Vector2f& ownGoal) const
 {
-  const DefenderFeatureValues values = features.values();
+  const DefenderFeatureVector values = features.goalLineValues(ownGoal);
   std::array<int, DefenderAction::numOfActions> votes = {};
   for(const DefenderPolicyTree& tree : trees)
   {
     const std::vector<DefenderPolicyNode>& nodes = tree.nodes;
     std::size_t index = 0;
     // Children always follow their parent, so the walk ends after at most nodes.size() steps.
-    while(index < nodes.size() && nodes[index].feature >= 0 && nodes[index].feature < DefenderFeatures::count)
+    while(index < nodes.size() && nodes[index].feature >= 0 && nodes[index].feature < DefenderFeatures::goalLineCount)
     {
       const DefenderPolicyNode& node = nodes[index];
       const std::size_t next = static_cast<std::size_t>(values[node.feature] < node.threshold ? node.below : node.above);
@@ -59,8 +59,8 @@ std::string DefenderPolicy::check() const
           return where + "action " + std::to_string(static_cast<int>(node.action)) + " does not exist (0 .. " + std::to_string(DefenderAction::numOfActions - 1) + ")";
         continue;
       }
-      if(node.feature < 0 || node.feature >= DefenderFeatures::count)
-        return where + "feature " + std::to_string(node.feature) + " does not exist (-1 for a leaf, 0 .. " + std::to_string(DefenderFeatures::count - 1) + ")";
+      if(node.feature < 0 || node.feature >= DefenderFeatures::goalLineCount)
+        return where + "feature " + std::to_string(node.feature) + " does not exist (-1 for a leaf, 0 .. " + std::to_string(DefenderFeatures::goalLineCount - 1) + ")";
       if(!std::isfinite(node.threshold))
         return where + "threshold " + std::to_string(node.threshold) + " must be finite";
       for(const int child : {node.below, node.above})
@@ -69,4 +69,13 @@ std::string DefenderPolicy::check() const
     }
   }
   return "";
+}
+
+bool DefenderPolicy::usesGoalLine() const
+{
+  for(const DefenderPolicyTree& tree : trees)
+    for(const DefenderPolicyNode& node : tree.nodes)
+      if(node.feature >= DefenderFeatures::count)
+        return true;
+  return false;
 }

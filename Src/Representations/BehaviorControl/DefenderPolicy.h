@@ -18,7 +18,7 @@
 /** A node of a tree: an inner node compares one feature with a threshold, a leaf names an action. */
 STREAMABLE(DefenderPolicyNode,
 {,
-  (int)(-1) feature, /**< The index into DefenderFeatures::values(); -1: this node is a leaf. */
+  (int)(-1) feature, /**< The index into DefenderFeatures::goalLineValues() (0 .. 5: the paper's); -1: this node is a leaf. */
   (float)(0.f) threshold, /**< Inner nodes: go to below if the feature is < threshold, else to above. */
   (int)(0) below, /**< Index of the next node (inner nodes only; always greater than this node's index). */
   (int)(0) above,
@@ -34,9 +34,13 @@ STREAMABLE(DefenderPolicy,
 {
   /**
    * The action of the policy for a state.
+   * @param ownGoal The own goal's centre (field frame), for the goal-line features.
    * @return stand if the policy is empty or invalid.
    */
-  DefenderAction::Action decide(const DefenderFeatures& features) const;
+  DefenderAction::Action decide(const DefenderFeatures& features, const Vector2f& ownGoal) const;
+
+  /** Whether a node uses a goal-line feature (6 .. 9). */
+  bool usesGoalLine() const;
 
   /**
    * Checks what a valid policy is: a leaf has feature -1 and an action; an inner node a feature

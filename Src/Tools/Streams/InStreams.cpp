@@ -13,15 +13,18 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <list>
+#include <mutex>
 
-InMap::InMap(std::unique_ptr<SimpleMap> map)
+InMap::InMap(std::shared_ptr<const SimpleMap> map, const std::string& name)
 {
-  setMap(std::move(map));
+  setMap(std::move(map), name);
 }
 
-void InMap::setMap(std::unique_ptr<SimpleMap> newMap)
+void InMap::setMap(std::shared_ptr<const SimpleMap> newMap, const std::string& newName)
 {
   map = std::move(newMap);
+  streamName = newName;
   values.clear();
   records.clear();
   errors.clear();
@@ -32,7 +35,7 @@ void InMap::setMap(std::unique_ptr<SimpleMap> newMap)
 void InMap::error(int line, const std::string& message)
 {
   const std::string attribute = Messages::cut(path());
-  errors.push_back(map->fileName() + ":" + std::to_string(line) + ": " + (attribute.empty() ? "" : "attribute '" + attribute + "': ") + message);
+  errors.push_back(streamName + ":" + std::to_string(line) + ": " + (attribute.empty() ? "" : "attribute '" + attribute + "': ") + message);
 }
 
 void InMap::reportError(const std::string& message)
@@ -81,7 +84,7 @@ void InMap::endRecord()
       if(!frame.used[i])
       {
         values.push_back({nullptr, frame.record->fields[i].first});
-        errors.push_back(map->fileName() + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + Messages::cut(path()) + "'");
+        errors.push_back(streamName + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + Messages::cut(path()) + "'");
         values.pop_back();
       }
   records.pop_back();
@@ -110,7 +113,7 @@ bool InMap::beginField(const char* name)
       return true;
     }
   values.push_back({nullptr, name});
-  errors.push_back(map->fileName() + ":" + std::to_string(frame.record->line) + ": missing attribute '" + Messages::cut(path()) + "'");
+  errors.push_back(streamName + ":" + std::to_string(frame.record->line) + ": missing attribute '" + Messages::cut(path()) + "'");
   return false;
 }
 
@@ -397,6 +400,35 @@ void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
   }
 }
 
+namespace
+{
+  /**
+   * The parse of a file's text. Texts of at least cachedSize bytes (policies: every robot of a
+   * match reads the same one) are parsed once and shared, by content, among the last
+   * cacheEntries of them; a parse depends on nothing but the text, so sharing changes no result.
+   */
+  std::shared_ptr<const SimpleMap> parsed(const std::string& text, const std::string& path)
+  {
+    constexpr std::size_t cachedSize = 64 * 1024, cacheEntries = 4;
+    if(text.size() < cachedSize)
+      return std::make_shared<const SimpleMap>(text, path);
+    static std::mutex mutex;
+    static std::list<std::pair<std::string, std::shared_ptr<const SimpleMap>>> cache; // the most recent first
+    std::lock_guard<std::mutex> lock(mutex);
+    for(auto entry = cache.begin(); entry != cache.end(); ++entry)
+      if(entry->first == text)
+      {
+        cache.splice(cache.begin(), cache, entry);
+        return cache.front().second;
+      }
+    std::shared_ptr<const SimpleMap> map = std::make_shared<const SimpleMap>(text, path); // a syntax error throws: nothing is cached
+    cache.emplace_front(text, map);
+    if(cache.size() > cacheEntries)
+      cache.pop_back();
+    return map;
+  }
+}
+
 InMapFile::InMapFile(const std::string& fileName)
 {
   // As in B-Human, a relative name (not starting with "./") is looked for on the configuration
@@ -410,10 +442,10 @@ InMapFile::InMapFile(const std::string& fileName)
   }
   std::string text;
   fileExists = File::readText(path, text);
-  setMap(std::make_unique<SimpleMap>(fileExists ? text : std::string(), path));
+  setMap(parsed(fileExists ? text : std::string(), path), path);
 }
 
-InMapString::InMapString(const std::string& text, const std::string& name) : InMap(std::make_unique<SimpleMap>(text, name))
+InMapString::InMapString(const std::string& text, const std::string& name) : InMap(std::make_shared<const SimpleMap>(text, name), name)
 {}
 
 bool InSymbolicMapFile::resolveSymbol(const std::string& text, double& value)

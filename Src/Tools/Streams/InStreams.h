@@ -33,7 +33,7 @@ public:
   bool select(const char* name);
 
   /** The file's name as errors give it. */
-  const std::string& fileName() const { return map->fileName(); }
+  const std::string& fileName() const { return streamName; }
 
   /**
    * The value at `attribute`, a path from the file's top level as errors write it ("walk.maxTurn",
@@ -59,9 +59,9 @@ public:
   void reportError(const std::string& message) override;
 
 protected:
-  explicit InMap(std::unique_ptr<SimpleMap> map);
+  InMap(std::shared_ptr<const SimpleMap> map, const std::string& name);
   InMap() = default;
-  void setMap(std::unique_ptr<SimpleMap> map);
+  void setMap(std::shared_ptr<const SimpleMap> map, const std::string& name);
 
   /** The literal at the top of the stack, or nullptr (after reporting an error if it is not a literal). */
   const SimpleMap::Value* literal(const char* expected);
@@ -80,7 +80,8 @@ protected:
   /** Called with every number read. */
   virtual void numberRead(double) {}
 
-  std::unique_ptr<SimpleMap> map;
+  std::shared_ptr<const SimpleMap> map; /**< Immutable: InMapFile shares the parse of a large file among its readers. */
+  std::string streamName; /**< The file's name (a shared parse may come from another file of the same text). */
 
 private:
   struct Frame

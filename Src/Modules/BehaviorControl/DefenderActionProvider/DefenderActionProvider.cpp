@@ -37,6 +37,6 @@ void DefenderActionProvider::update(DefenderAction& theDefenderAction)
     return;
   const bool ownBall = theFieldBall.timeSinceBallWasSeen < ballSeenTimeout;
   theDefenderAction.features = features(theRobotPose, theFieldBall, theBallModel, ownBall);
-  theDefenderAction.chosenAction = theDefenderPolicy.decide(theDefenderAction.features);
+  theDefenderAction.chosenAction = theDefenderPolicy.decide(theDefenderAction.features, ownGoal(theFieldDimensions));
   theDefenderAction.timeWhenDecided = std::max(1u, theFrameInfo.time);
 }

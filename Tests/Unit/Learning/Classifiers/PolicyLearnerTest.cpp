@@ -5,6 +5,7 @@
  * learned, training is deterministic (also across OpenCV's thread counts), bad requests throw.
  */
 
+#include "Unit/ConfiguredOwnGoal.h"
 #include "Learning/Classifiers/Classifier.h"
 #include "Learning/Classifiers/PolicyLearner.h"
 #include "Learning/Policy/PolicyFile.h"
@@ -28,7 +29,7 @@ namespace
   {
     std::size_t correct = 0;
     for(const DefenderSample& sample : samples)
-      correct += policy.decide(sample.features) == sample.action;
+      correct += policy.decide(sample.features, shippedOwnGoal()) == sample.action;
     return static_cast<double>(correct) / samples.size();
   }
 }
@@ -48,7 +49,7 @@ TEST(PolicyLearnerTest, ExportedTreesDecideAsOpenCVPredictsOnHeldOutSamples)
       const std::vector<DefenderAction::Action> predicted = classifier.predict(heldOut);
       int disagree = 0;
       for(std::size_t i = 0; i < heldOut.size(); ++i)
-        disagree += policy.decide(heldOut[i].features) != predicted[i];
+        disagree += policy.decide(heldOut[i].features, shippedOwnGoal()) != predicted[i];
       EXPECT_EQ(disagree, 0) << classifierName(kind) << " of " << trees;
     }
 }

@@ -1,11 +1,12 @@
 /**
  * @file ShippedPolicyTest.cpp
  *
- * The shipped policy Config/Policies/mcsdaDefender.cfg is the goal-side preset's (issue 16): beside
+ * The shipped policy Config/Policies/mcsdaDefender.cfg is the preset goalSide's (issue 16): beside
  * the segment from the ball to its own goal, it walks back towards that segment far more often than
  * the imitation policy does; and it is a policy of MCSDA iteration 500.
  */
 
+#include "Unit/ConfiguredOwnGoal.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Representations/BehaviorControl/DefenderAction.h"
 #include "Tools/Math/Geometry.h"
@@ -44,7 +45,7 @@ namespace
               DefenderFeatures features;
               features.robot = robot;
               features.ball = ball;
-              const Vector2f next = robot + 300.f * DefenderAction::direction(policy.decide(features));
+              const Vector2f next = robot + 300.f * DefenderAction::direction(policy.decide(features, shippedOwnGoal()));
               towards += toSegment(next, ball, goal) < toSegment(robot, ball, goal);
               ++states;
             }
@@ -59,8 +60,9 @@ TEST(ShippedPolicyTest, WalksBackTowardsTheBallGoalSegment)
   const DefenderPolicy shipped = policy("mcsdaDefender.cfg"), imitation = policy("mcsdaImitation.cfg"), paper = policy("mcsdaIteration500.cfg");
   EXPECT_EQ(shipped.iteration, 500);
   const double goalSide = shareTowardsSegment(shipped), imitated = shareTowardsSegment(imitation), nearBall = shareTowardsSegment(paper);
-  // Measured 2026-12-22: 85 % of the states, the imitation policy 37 %, the paper's reward's iteration 500 59 %.
-  EXPECT_GT(goalSide, 0.75) << "the shipped policy's share " << goalSide;
-  EXPECT_GT(goalSide, imitated + 0.3) << "shipped " << goalSide << ", imitation " << imitated;
-  EXPECT_GT(goalSide, nearBall + 0.15) << "shipped " << goalSide << ", the paper's reward " << nearBall;
+  // Measured 2026-12-22: 96 % of the states, the imitation policy 37 %, the paper's reward's iteration 500 59 %.
+  EXPECT_GT(goalSide, 0.9) << "the shipped policy's share " << goalSide;
+  EXPECT_GT(goalSide, imitated + 0.4) << "shipped " << goalSide << ", imitation " << imitated;
+  EXPECT_GT(goalSide, nearBall + 0.25) << "shipped " << goalSide << ", the paper's reward " << nearBall;
+  EXPECT_TRUE(shipped.usesGoalLine()) << "the preset goalSide's features";
 }

@@ -99,10 +99,15 @@ TEST(MCSDAParametersFileTest, PresetsReplaceOnlyTheirAttributes)
   EXPECT_EQ(paper.reward.goalSide, 0.f);
   EXPECT_EQ(paper.horizon, base.horizon);
   EXPECT_EQ(paper.backend, base.backend);
-  // goalSide changes the reward only.
+  // goalSide changes the reward, the features and the classifier only.
   EXPECT_EQ(goalSide.reward.ballProximity, 0.f);
   EXPECT_EQ(goalSide.reward.goalSide, 1.f);
-  goalSide.reward = base.reward;
+  EXPECT_EQ(goalSide.features, "goalLine");
+  EXPECT_EQ(goalSide.classifier, "forest");
+  EXPECT_EQ(goalSide.maxDepth, 16);
+  EXPECT_EQ(paper.features, "paper");
+  EXPECT_EQ(paper.classifier, "tree");
+  EXPECT_EQ(goalSide.trees, base.trees);
   EXPECT_EQ(goalSide.horizon, base.horizon);
   EXPECT_EQ(goalSide.simulations, base.simulations);
   EXPECT_EQ(goalSide.iterations, base.iterations);

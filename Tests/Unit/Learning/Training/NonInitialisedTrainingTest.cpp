@@ -8,6 +8,7 @@
  * naming both; an imitation training's description is as before there was a choice.
  */
 
+#include "Unit/ConfiguredOwnGoal.h"
 #include "Learning/Classifiers/PolicyLearner.h"
 #include "Learning/Policy/PolicyFile.h"
 #include "Learning/Training/MCSDATrainer.h"
@@ -60,7 +61,7 @@ TEST(NonInitialisedTrainingTest, IterationZeroStandsWithAnEmptyDatasetAndThePoli
   ASSERT_EQ(trainer.policy().trees.size(), 1u);
   ASSERT_EQ(trainer.policy().trees[0].nodes.size(), 1u);
   for(const DefenderSample& sample : demonstrations())
-    EXPECT_EQ(trainer.policy().decide(sample.features), DefenderAction::stand);
+    EXPECT_EQ(trainer.policy().decide(sample.features, shippedOwnGoal()), DefenderAction::stand);
 
   const TemporaryFolder folder;
   PolicyFile::write(folder.path("stand.cfg"), trainer.policy());
@@ -108,10 +109,10 @@ TEST(NonInitialisedTrainingTest, TheClassifiersLearnFromOneSampleOrOneClass)
     settings.kind = kind;
     const DefenderPolicy policy = learnDefenderPolicy(samples, settings);
     EXPECT_EQ(policy.check(), "") << classifierName(kind);
-    EXPECT_EQ(policy.decide(samples[3].features), DefenderAction::moveUp) << classifierName(kind);
+    EXPECT_EQ(policy.decide(samples[3].features, shippedOwnGoal()), DefenderAction::moveUp) << classifierName(kind);
     const DefenderPolicy one = learnDefenderPolicy({samples[0]}, settings);
     EXPECT_EQ(one.check(), "") << classifierName(kind);
-    EXPECT_EQ(one.decide(samples[5].features), DefenderAction::moveUp) << classifierName(kind);
+    EXPECT_EQ(one.decide(samples[5].features, shippedOwnGoal()), DefenderAction::moveUp) << classifierName(kind);
   }
 }
 

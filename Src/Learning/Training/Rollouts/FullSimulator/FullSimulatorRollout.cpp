@@ -54,7 +54,7 @@ float FullSimulatorRollout::rollout(const RolloutStart& start, DefenderAction::A
     trace->add(world.robots[start.learner].pose.translation, world.ball.position);
   for(int h = 0; h < settings.horizon; ++h)
   {
-    const DefenderAction::Action action = h == 0 ? first : policy.decide(features(world, start.learner, start.team));
+    const DefenderAction::Action action = h == 0 ? first : policy.decide(features(world, start.learner, start.team), ownGoal);
     const unsigned stepEnd = world.time + static_cast<unsigned>(settings.decisionPeriod);
     unsigned nextCommand = world.time;
     while(world.time < stepEnd && !world.game.over)

@@ -123,7 +123,7 @@ float SimplifiedForwardModel::rollout(const RolloutStart& start, DefenderAction:
     trace->add(ownToWorld * state.learner, ownToWorld * state.ball);
   for(int h = 0; h < settings.horizon; ++h)
   {
-    step(state, h == 0 ? first : policy.decide(features(state)), random);
+    step(state, h == 0 ? first : policy.decide(features(state), ownGoal), random);
     value += defenderReward(settings.reward, state.learner, state.ball, ownGoal, diagonal);
     if(trace)
       trace->add(ownToWorld * state.learner, ownToWorld * state.ball);
