@@ -8,6 +8,7 @@
 #include "OutputFile.h"
 #include "Tools/Global.h"
 #include "Tools/Settings.h"
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -16,12 +17,21 @@ bool File::readText(const std::string& path, std::string& text)
 {
   if(!exists(path))
     return false;
-  std::ifstream stream(path, std::ios::binary);
-  if(!stream)
+  // Read in blocks with stdio: a stream buffer copy into a string stream takes several times as
+  // long, which every robot of a match paid for the 1.7 MB shipped policy.
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if(!file)
     return false;
-  std::ostringstream buffer;
-  buffer << stream.rdbuf();
-  text = buffer.str();
+  std::string content;
+  char block[1 << 16];
+  std::size_t read = 0;
+  while((read = std::fread(block, 1, sizeof(block), file)) > 0)
+    content.append(block, read);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if(failed)
+    return false;
+  text = std::move(content);
   return true;
 }
 

@@ -15,6 +15,7 @@
 #include <limits>
 #include <list>
 #include <mutex>
+#include <sys/stat.h>
 
 InMap::InMap(std::shared_ptr<const SimpleMap> map, const std::string& name)
 {
@@ -402,30 +403,74 @@ void InMap::readEnum(int& value, const EnumDescriptor& descriptor)
 
 namespace
 {
-  /**
-   * The parse of a file's text. Texts of at least cachedSize bytes (policies: every robot of a
-   * match reads the same one) are parsed once and shared, by content, among the last
-   * cacheEntries of them; a parse depends on nothing but the text, so sharing changes no result.
-   */
-  std::shared_ptr<const SimpleMap> parsed(const std::string& text, const std::string& path)
+  /** A file as the parse cache knows it: path, size and modification time. */
+  struct FileStamp
   {
-    constexpr std::size_t cachedSize = 64 * 1024, cacheEntries = 4;
-    if(text.size() < cachedSize)
-      return std::make_shared<const SimpleMap>(text, path);
-    static std::mutex mutex;
-    static std::list<std::pair<std::string, std::shared_ptr<const SimpleMap>>> cache; // the most recent first
-    std::lock_guard<std::mutex> lock(mutex);
-    for(auto entry = cache.begin(); entry != cache.end(); ++entry)
-      if(entry->first == text)
+    std::string path;
+    long long size = -1;
+    long long modified = 0; /**< ns */
+
+    bool operator==(const FileStamp& other) const { return path == other.path && size == other.size && modified == other.modified; }
+  };
+
+  FileStamp stampOf(const std::string& path)
+  {
+    struct stat info;
+    if(stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+      return {path, -1, 0};
+    return {path, static_cast<long long>(info.st_size), static_cast<long long>(info.st_mtim.tv_sec) * 1000000000LL + info.st_mtim.tv_nsec};
+  }
+
+  /**
+   * Files of at least cachedSize bytes (the shipped policy: every robot of a match reads it) are
+   * read and parsed once while their path, size and modification time stay the same; the last
+   * cacheEntries of them are kept. A parse depends on nothing but the text, so this changes no
+   * result; a syntax error throws and caches nothing.
+   */
+  class ParseCache
+  {
+  public:
+    /** The parse of `path`, from the cache or read and parsed now; nullptr if the file cannot be read. */
+    std::shared_ptr<const SimpleMap> parsed(const std::string& path)
+    {
+      constexpr long long cachedSize = 64 * 1024;
+      constexpr std::size_t cacheEntries = 4;
+      const FileStamp stamp = stampOf(path);
+      const bool cached = stamp.size >= cachedSize;
+      if(cached)
       {
-        cache.splice(cache.begin(), cache, entry);
-        return cache.front().second;
+        std::lock_guard<std::mutex> lock(mutex);
+        for(auto entry = entries.begin(); entry != entries.end(); ++entry)
+          if(entry->first == stamp)
+          {
+            entries.splice(entries.begin(), entries, entry);
+            return entries.front().second;
+          }
       }
-    std::shared_ptr<const SimpleMap> map = std::make_shared<const SimpleMap>(text, path); // a syntax error throws: nothing is cached
-    cache.emplace_front(text, map);
-    if(cache.size() > cacheEntries)
-      cache.pop_back();
-    return map;
+      std::string text;
+      if(!File::readText(path, text))
+        return nullptr;
+      std::shared_ptr<const SimpleMap> map = std::make_shared<const SimpleMap>(text, path);
+      if(cached)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        entries.emplace_front(stamp, map);
+        if(entries.size() > cacheEntries)
+          entries.pop_back();
+      }
+      return map;
+    }
+
+  private:
+    std::mutex mutex;
+    std::list<std::pair<FileStamp, std::shared_ptr<const SimpleMap>>> entries; // the most recent first
+  };
+
+  /** The process's one cache (a function's static: constructed before its first use by any static initialiser). */
+  ParseCache& parseCache()
+  {
+    static ParseCache cache;
+    return cache;
   }
 }
 
@@ -440,9 +485,9 @@ InMapFile::InMapFile(const std::string& fileName)
     if(!found.empty())
       path = found;
   }
-  std::string text;
-  fileExists = File::readText(path, text);
-  setMap(parsed(fileExists ? text : std::string(), path), path);
+  std::shared_ptr<const SimpleMap> parsed = parseCache().parsed(path);
+  fileExists = parsed != nullptr;
+  setMap(fileExists ? parsed : std::make_shared<const SimpleMap>(std::string(), path), path);
 }
 
 InMapString::InMapString(const std::string& text, const std::string& name) : InMap(std::make_shared<const SimpleMap>(text, name), name)
