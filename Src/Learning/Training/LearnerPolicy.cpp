@@ -24,6 +24,9 @@ void installPolicy(Match& match, int robot, const DefenderPolicy& policy)
   if(match.frames() == 0)
     match.step();
   match.robot(robot).process().get<DefenderPolicy>("DefenderPolicy") = policy;
+  for(std::size_t other = 0; other < match.model().robots.size(); ++other)
+    if(match.model().robots[other].number != match.model().match.defenderNumber)
+      match.robot(static_cast<int>(other)).process().get<DefenderPolicy>("DefenderPolicy") = DefenderPolicy();
 }
 
 void installDefenderPolicy(Match& match, int team, const DefenderPolicy& policy)
