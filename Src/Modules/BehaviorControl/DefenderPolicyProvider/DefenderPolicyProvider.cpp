@@ -8,6 +8,7 @@
 #include "Tools/Debugging/Debugging.h"
 #include "Tools/Streams/InStreams.h"
 #include <exception>
+#include <utility>
 
 MAKE_MODULE(DefenderPolicyProvider, behaviorControl);
 
@@ -36,7 +37,10 @@ DefenderPolicyProvider::DefenderPolicyProvider()
 
 void DefenderPolicyProvider::update(DefenderPolicy& theDefenderPolicy)
 {
-  if(!provided)
-    theDefenderPolicy = policy;
+  // Given once, and not kept here as well: a forest of thousands of nodes is held once per robot.
+  if(provided)
+    return;
+  theDefenderPolicy = std::move(policy);
+  policy = DefenderPolicy();
   provided = true;
 }

@@ -33,6 +33,6 @@ public:
 private:
   void update(DefenderPolicy& theDefenderPolicy) override;
 
-  DefenderPolicy policy; /**< As read from policyFile. */
-  bool provided = false; /**< The policy is copied into the blackboard once. */
+  DefenderPolicy policy; /**< As read from policyFile, until it is moved into the blackboard. */
+  bool provided = false; /**< The policy is moved into the blackboard once. */
 };
