@@ -122,10 +122,10 @@ namespace
       std::cerr << Messages::unreadable(parametersFile) << "\n";
       return CommandLine::badInput;
     }
-    const std::string preset = options.preset.empty() ? "" : presetFile(options.setup.configDirectory, options.preset);
-    if(options.search && !preset.empty() && !readMCSDAPreset(options.setup.configDirectory, preset, searchParameters))
+    const std::string presetProblem = options.search && !options.preset.empty() ? applyPreset(options.setup.configDirectory, options.preset, searchParameters) : "";
+    if(!presetProblem.empty())
     {
-      std::cerr << "mcsda evaluate: no preset '" << options.preset << "' (" << Messages::unreadable(preset) << ")\n";
+      std::cerr << "mcsda evaluate: " << presetProblem << "\n";
       return CommandLine::badInput;
     }
     std::vector<std::uint64_t> seeds;

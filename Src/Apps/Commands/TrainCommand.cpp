@@ -66,12 +66,10 @@ namespace
       std::cerr << Messages::unreadable(options.parameters) << "\n";
       return false;
     }
-    if(!options.preset.empty() && !readMCSDAPreset(configDirectory, presetFile(configDirectory, options.preset), parameters))
+    const std::string presetProblem = options.preset.empty() ? "" : applyPreset(configDirectory, options.preset, parameters);
+    if(!presetProblem.empty())
     {
-      std::string names;
-      for(const std::string& name : presetNames(configDirectory))
-        names += (names.empty() ? "" : ", ") + name;
-      std::cerr << "mcsda train: no preset '" << options.preset << "' (" << presetFile(configDirectory, options.preset) << " cannot be read; there are: " << names << ")\n";
+      std::cerr << "mcsda train: " << presetProblem << "\n";
       return false;
     }
     if(!options.opponent.empty())

@@ -56,17 +56,26 @@ namespace
   }
 }
 
+namespace
+{
+  /** Reads the parameters from an opened stream (a whole file or a preset over them), checks their ranges and reads the defender's files again. */
+  void readChecked(const std::string& configDirectory, InMap& stream, MCSDAParameters& parameters)
+  {
+    stream >> parameters;
+    ParameterRules rules(stream);
+    checkRules(rules, parameters);
+    rules.check();
+    readDefenderParameters(configDirectory, parameters);
+  }
+}
+
 bool readMCSDAParameters(const std::string& configDirectory, const std::string& file, MCSDAParameters& parameters)
 {
   InMapFile stream(file);
   if(!stream.exists())
     return false;
-  stream >> parameters;
-  ParameterRules rules(stream);
-  checkRules(rules, parameters);
-  rules.check();
   parameters.rolloutsDirectory = (std::filesystem::path(file).parent_path() / "Rollouts").string();
-  readDefenderParameters(configDirectory, parameters);
+  readChecked(configDirectory, stream, parameters);
   return true;
 }
 
@@ -75,12 +84,19 @@ bool readMCSDAPreset(const std::string& configDirectory, const std::string& file
   InMapOverlayFile stream(file);
   if(!stream.exists())
     return false;
-  stream >> parameters;
-  ParameterRules rules(stream);
-  checkRules(rules, parameters);
-  rules.check();
-  readDefenderParameters(configDirectory, parameters);
+  readChecked(configDirectory, stream, parameters);
   return true;
+}
+
+std::string applyPreset(const std::string& configDirectory, const std::string& preset, MCSDAParameters& parameters)
+{
+  const std::string file = presetFile(configDirectory, preset);
+  if(readMCSDAPreset(configDirectory, file, parameters))
+    return "";
+  std::string names;
+  for(const std::string& name : presetNames(configDirectory))
+    names += (names.empty() ? "" : ", ") + name;
+  return "no preset '" + preset + "' (" + file + " cannot be read; there are: " + names + ")";
 }
 
 std::string presetFile(const std::string& configDirectory, const std::string& preset)

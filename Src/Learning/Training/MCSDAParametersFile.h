@@ -33,6 +33,9 @@ std::string presetFile(const std::string& configDirectory, const std::string& pr
 /** The presets in CONFIG/Learning/Presets/, sorted by name (without .cfg). */
 std::vector<std::string> presetNames(const std::string& configDirectory);
 
+/** readMCSDAPreset of the preset NAME or FILE (presetFile); "" if done, else the message for an unreadable one (it names the presets there are). */
+std::string applyPreset(const std::string& configDirectory, const std::string& preset, MCSDAParameters& parameters);
+
 /** DefenderActionProvider's decisionPeriod on the current robot's search path (a file:line ConfigError if out of its range). */
 int readDecisionPeriod();
 
