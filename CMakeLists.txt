@@ -95,30 +95,39 @@ add_custom_target(mcsda_include_check ALL
 add_dependencies(mcsda_plugin mcsda_include_check)
 add_dependencies(mcsda_host mcsda_include_check)
 
-# Ring 3: tools. Rendering (OSMesa, OpenCV videoio and imgcodecs: some 250 shared libraries, 0.4 s
-# to load) is a library of its own, with the two commands that use it, so that the test binary
-# of everything else starts in milliseconds.
+# Ring 3: tools. Rendering (OSMesa, OpenCV videoio and imgcodecs: some 250 shared libraries, 0.25 s
+# and 100 MB to load) is a library of its own: a module, mcsda-rendering.so beside the program,
+# that the program loads only to render (Src/Apps/Commands/RenderingLibrary.h), and linked
+# directly into the rendering tests and the benchmarks.
 file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/Src/Simulation/*.cpp
   ${CMAKE_SOURCE_DIR}/Src/Learning/*.cpp
   ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/*.cpp)
-set(MCSDA_RENDERING_COMMANDS ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/MatchCommand.cpp ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/RenderCommand.cpp)
-list(REMOVE_ITEM MCSDA_TOOLS_SOURCES ${MCSDA_RENDERING_COMMANDS})
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
 add_dependencies(mcsda_tools mcsda_include_check)
-target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+# Where a program outside the build folder's top (the test binaries) finds the rendering module.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/Src/Apps/Commands/RenderingLibrary.cpp PROPERTIES COMPILE_DEFINITIONS "MCSDA_RENDERING_MODULE=\"${CMAKE_BINARY_DIR}/mcsda-rendering.so\"")
 # mcsda --version (on this file only, so that a new version recompiles nothing else).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/Src/Apps/Commands/CommandLine.cpp PROPERTIES COMPILE_DEFINITIONS "MCSDA_VERSION=\"${PROJECT_VERSION}\"")
 
-file(GLOB_RECURSE MCSDA_RENDERING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp)
-add_library(mcsda_rendering OBJECT ${MCSDA_RENDERING_SOURCES} ${MCSDA_RENDERING_COMMANDS})
+file(GLOB_RECURSE MCSDA_RENDERING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/Src/Rendering/*.cpp ${CMAKE_SOURCE_DIR}/Src/Apps/RenderingModule/*.cpp)
+add_library(mcsda_rendering OBJECT ${MCSDA_RENDERING_SOURCES})
+set_target_properties(mcsda_rendering PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(mcsda_rendering mcsda_include_check)
 target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mcsda_rendering PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+# The module takes everything else (simulation, logs, command-line support) from the program that
+# loads it, which therefore exports its symbols.
+add_library(mcsda_rendering_module MODULE)
+target_link_libraries(mcsda_rendering_module PRIVATE mcsda_rendering)
+set_target_properties(mcsda_rendering_module PROPERTIES PREFIX "" OUTPUT_NAME mcsda-rendering LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(mcsda ${CMAKE_SOURCE_DIR}/Src/Apps/mcsda/Main.cpp)
-target_link_libraries(mcsda PRIVATE mcsda_rendering mcsda_tools mcsda_host mcsda_plugin)
+target_link_libraries(mcsda PRIVATE mcsda_tools mcsda_host mcsda_plugin)
+set_target_properties(mcsda PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(mcsda mcsda_rendering_module)
 
 if(MCSDA_BUILD_TESTS)
   enable_testing()

@@ -54,4 +54,12 @@ wait "$pid" || status=$?
 [ "$status" = 130 ] || fail "Ctrl-C gave exit code $status: $(cat stopped.err)"
 grep -q "interrupted at .* s of match time; nothing written" stopped.err || fail "$(cat stopped.err)"
 ls | grep -q stopped.log && fail "an interrupted match left its log"
+# Only the commands that render load the rendering module (OSMesa, OpenCV videoio and imgcodecs:
+# some 250 shared libraries); the others start without them.
+LD_DEBUG=files "$MCSDA" match --duration=2 --seed=3 --config="$CONFIG" --log libraries.log > /dev/null 2> libraries.txt
+grep -q "libopencv_core" libraries.txt || fail "LD_DEBUG=files lists no libraries: $(head -c 300 libraries.txt)"
+! grep -q "libOSMesa\|mcsda-rendering" libraries.txt || fail "mcsda match loaded the rendering libraries"
+LD_DEBUG=files "$MCSDA" render libraries.log --png 1 --size 64x48 --out libraries.png --quiet > /dev/null 2> libraries.txt
+grep -q "mcsda-rendering.so" libraries.txt && grep -q "libOSMesa" libraries.txt || fail "mcsda render did not load the rendering module"
+[ -s libraries.png ] || fail "mcsda render --png wrote no frame"
 echo "command line: all checks passed"

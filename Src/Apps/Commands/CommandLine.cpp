@@ -105,11 +105,22 @@ int CommandLine::execute(const std::vector<std::string>& arguments)
   app.footer(exitCodes);
   app.require_subcommand(1);
   app.allow_extras(); // and reported below, in the order given
+  // Only the command named first declares its options (the others appear in the overview), so
+  // that no command pays for another's set-up (e.g. loading the rendering module).
   std::map<const CLI::App*, Run> runs;
   for(const Command* command : commands())
   {
     CLI::App* subcommand = app.add_subcommand(command->name, command->summary);
-    runs[subcommand] = command->declare(*subcommand);
+    if(!arguments.empty() && arguments.front() == command->name)
+      try
+      {
+        runs[subcommand] = command->declare(*subcommand);
+      }
+      catch(const std::exception& e)
+      {
+        std::cerr << "mcsda " << command->name << ": " << e.what() << "\n";
+        return failed;
+      }
   }
   if(arguments.empty())
   {

@@ -9,6 +9,7 @@
 #include "CommonOptions.h"
 #include "Interruption.h"
 #include "Progress.h"
+#include "RenderingLibrary.h"
 #include "Results.h"
 #include "Scenarios.h"
 #include "Learning/Policy/PolicyFile.h"
@@ -17,14 +18,10 @@
 #include "Learning/Training/DecisionSearch.h"
 #include "Learning/Training/LearnerPolicy.h"
 #include "Learning/Training/MCSDAParametersFile.h"
-#include "Rendering/ReplayRenderer.h"
-#include "Rendering/SearchOverlay.h"
-#include "Rendering/VideoEncoder.h"
 #include "Simulation/Match/Match.h"
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/Match/MatchSeries.h"
-#include "Simulation/Scene/SceneLoader.h"
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -112,30 +109,6 @@ namespace
     return CommandLine::done;
   }
 
-  /** The replay rendered while the match is played: each behaviour frame, as the log records it. */
-  struct LiveVideo
-  {
-    LiveVideo(const Options& options, const Match& match)
-    {
-      const SceneModel scene = SceneLoader::load(options.setup.scene);
-      const std::string cameraError = ReplayRenderer::cameraError(RenderScene::build(scene), options.camera);
-      if(!cameraError.empty())
-        throw std::invalid_argument(cameraError);
-      ReplayRenderer::Options picture;
-      picture.camera = options.camera;
-      picture.width = options.width;
-      picture.height = options.height;
-      header = MatchRecorder::header(match, "mcsda match --video");
-      renderer = std::make_unique<ReplayRenderer>(scene, match.model().field, header, picture);
-      encoder = std::make_unique<VideoEncoder>(options.video, match.model().match.behaviorRate, picture.width, picture.height);
-      encoder->push(renderer->render(MatchRecorder::frame(match), 0.f)); // the state before the first step, as the log's first frame
-    }
-
-    MatchLogHeader header;
-    std::unique_ptr<ReplayRenderer> renderer;
-    std::unique_ptr<VideoEncoder> encoder;
-  };
-
   /** What a match writes while it is played: its log, its video and the searches of its MCSDA decisions. */
   class Outputs
   {
@@ -146,7 +119,7 @@ namespace
       if(!options.log.empty())
         recorder = std::make_unique<MatchRecorder>(options.log, match, commandLine);
       if(!options.video.empty())
-        video = std::make_unique<LiveVideo>(options, match);
+        video = RenderingLibrary::entries().createMatchVideo({options.video, options.setup.scene, options.camera, options.width, options.height}, match);
       if(options.search)
       {
         const std::string file = options.setup.configDirectory + "/Learning/mcsda.cfg";
@@ -178,8 +151,7 @@ namespace
           latest = decision;
         }
       if(video && match.thoughtInLastStep())
-        video->encoder->push(video->renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate),
-          latest && SearchOverlay::shows(*latest, match.state().time) ? &*latest : nullptr));
+        video->push(match, latest ? &*latest : nullptr);
     }
 
     /** Leaves no unfinished log or video behind. */
@@ -194,7 +166,7 @@ namespace
       if(recorder)
         recorder->close(match);
       if(video)
-        video->encoder->finish();
+        video->finish();
     }
 
     bool searched() const { return searcher != nullptr; }
@@ -202,7 +174,7 @@ namespace
 
   private:
     std::unique_ptr<MatchRecorder> recorder;
-    std::unique_ptr<LiveVideo> video;
+    std::unique_ptr<RenderingLibrary::MatchVideo> video;
     std::unique_ptr<DecisionSearch> searcher;
     std::optional<MatchLogSearch> latest; // for the video
   };

@@ -1,16 +1,17 @@
 /**
- * @file Apps/Commands/RenderCommand.cpp
+ * @file Apps/RenderingModule/RenderCommand.cpp
  *
  * mcsda render LOG: renders a match log off-screen (OSMesa) into an H.264 MP4 replay with the
- * overlay, or one frame into a PNG.
+ * overlay, or one frame into a PNG. Part of the rendering module: RenderingLibrary registers the
+ * command and takes its options from here.
  */
 
-#include "CommandLine.h"
-#include "CommonOptions.h"
-#include "LogRoots.h"
-#include "Interruption.h"
-#include "Progress.h"
-#include "Results.h"
+#include "RenderCommand.h"
+#include "Apps/Commands/CommonOptions.h"
+#include "Apps/Commands/Interruption.h"
+#include "Apps/Commands/LogRoots.h"
+#include "Apps/Commands/Progress.h"
+#include "Apps/Commands/Results.h"
 #include "Learning/SearchLog/SearchLog.h"
 #include "Platform/File.h"
 #include "Rendering/ReplayRenderer.h"
@@ -180,7 +181,7 @@ namespace
     return CommandLine::runLoading("mcsda render", [&] { return render(options); });
   }
 
-  CommandLine::Run declare(CLI::App& app)
+  CommandLine::Run declareOptions(CLI::App& app)
   {
     auto options = std::make_shared<Options>();
     CommandLine::describe(app, description);
@@ -206,4 +207,7 @@ namespace
   }
 }
 
-MCSDA_COMMAND(render, "render", "render a match log into an H.264 MP4 replay (or a PNG frame) off-screen", declare);
+CommandLine::Run RenderCommand::declare(CLI::App& app)
+{
+  return declareOptions(app);
+}
