@@ -26,6 +26,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+# The match logs' compressed blocks (Docs/MatchLog.md).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 # OpenCV for the learning tools (ring 3 only): core and ml. Debian ships no OpenCVConfig.cmake
 # with the per-module -dev packages, so headers and libraries are found directly.
 find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
@@ -105,7 +107,7 @@ file(GLOB_RECURSE MCSDA_TOOLS_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/Src/Apps/Commands/*.cpp)
 add_library(mcsda_tools OBJECT ${MCSDA_TOOLS_SOURCES})
 add_dependencies(mcsda_tools mcsda_include_check)
-target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(mcsda_tools PUBLIC mcsda_api PkgConfig::TINYXML2 PkgConfig::ASSIMP PkgConfig::ZSTD mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_definitions(mcsda_tools PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 # Where a program outside the build folder's top (the test binaries) finds the rendering module.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/Src/Apps/Commands/RenderingLibrary.cpp PROPERTIES COMPILE_DEFINITIONS "MCSDA_RENDERING_MODULE=\"${CMAKE_BINARY_DIR}/mcsda-rendering.so\"")
@@ -116,7 +118,7 @@ file(GLOB_RECURSE MCSDA_RENDERING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/
 add_library(mcsda_rendering OBJECT ${MCSDA_RENDERING_SOURCES})
 set_target_properties(mcsda_rendering PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(mcsda_rendering mcsda_include_check)
-target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mcsda_rendering PUBLIC mcsda_api mcsda_rendering_libraries PkgConfig::TINYXML2 PkgConfig::ASSIMP PkgConfig::ZSTD mcsda_opencv CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(mcsda_rendering PUBLIC "MCSDA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 # The module takes everything else (simulation, logs, command-line support) from the program that
 # loads it, which therefore exports its symbols.

@@ -81,7 +81,9 @@ struct MatchLogRecord
 {
   std::uint8_t type = 0;
   std::uint64_t number = 0; /**< Its place in the file; the header record is 1 */
-  std::uint64_t offset = 0; /**< The byte of the file where it starts */
+  std::uint64_t offset = 0; /**< The byte of the file where it starts (in a compressed block: where the block starts) */
+  bool inBlock = false; /**< Whether it was read from a compressed block (format version 3) */
+  std::uint64_t blockOffset = 0; /**< In a block: the byte of the block's content where it starts */
   std::string payload;
 };
 

@@ -18,10 +18,11 @@ namespace MatchLogFormat
 
   /**
    * Raised only when the meaning of existing records changes; new record types keep it.
-   * Version 2 records the scene and the configuration folder relative to the project root and
-   * the scene's CRC-32; version 1 (paths as given, no CRC-32) is still read.
+   * Version 3 packs the frames, events and additions into zstd-compressed block records; version 2
+   * records the scene and the configuration folder relative to the project root and the scene's
+   * CRC-32; versions 2 (no blocks) and 1 (paths as given, no CRC-32) are still read.
    */
-  constexpr std::uint32_t version = 2;
+  constexpr std::uint32_t version = 3;
   constexpr std::uint32_t oldestVersion = 1;
 
   /** The magic and the u32 version. */
@@ -38,10 +39,23 @@ namespace MatchLogFormat
     frameRecord = 2, /**< MatchLogFrame */
     eventRecord = 3, /**< MatchLogEvent */
     endRecord = 4, /**< MatchLogEnd; exactly one, the last record */
+    blockRecord = 6, /**< From version 3: u32 content size, then a zstd frame of records (frames, events, additions) */
   };
 
-  /** Whether type is an addition's rather than one of the log's own. */
-  constexpr bool isAddition(std::uint8_t type) { return type < headerRecord || type > endRecord; }
+  /** The first version with block records (before, type 6 was an addition's). */
+  constexpr std::uint32_t firstBlockVersion = 3;
+
+  /** Whether type is an addition's rather than one of the log's own (in a log of that version). */
+  constexpr bool isAddition(std::uint8_t type, std::uint32_t logVersion = version)
+  {
+    return type < headerRecord || (type > endRecord && (type != blockRecord || logVersion < firstBlockVersion));
+  }
+
+  /** A block is compressed once its records hold this many bytes (and at the end). */
+  constexpr std::size_t blockContentSize = 1 << 20;
+
+  /** The zstd level of the blocks (1: the fastest of the standard levels). */
+  constexpr int compressionLevel = 1;
 
   /** u8 type and u32 payload length before the payload. */
   constexpr std::size_t recordHeadSize = 5;
@@ -65,6 +79,6 @@ namespace MatchLogFormat
   constexpr std::size_t eventPayloadSize = 19;
   constexpr std::size_t endPayloadSize = 14;
 
-  /** The writer hands its buffer to the system whenever it holds this many bytes. */
-  constexpr std::size_t flushSize = 64 * 1024;
+  /** The most bytes a block's records may hold: the writer compresses a block before it reaches blockContentSize, and a record adds at most this much. */
+  constexpr std::uint64_t maxBlockContentSize = blockContentSize + recordOverhead + maxPayloadLength;
 }

@@ -51,7 +51,7 @@ MatchLogReader::MatchLogReader(const std::string& path, const std::vector<std::u
     fail(0, "not a match log (the file does not start with \"MCSDALOG\")");
   if(available < sizeof(fileHeader))
     fail(0, "truncated: the file header at byte 0 needs " + std::to_string(sizeof(fileHeader)) + " bytes, the file ends at " + std::to_string(size));
-  const std::uint32_t version = BinaryReader(fileHeader + MatchLogFormat::magicSize, 4, "the file header").u32();
+  version = BinaryReader(fileHeader + MatchLogFormat::magicSize, 4, "the file header").u32();
   if(version < MatchLogFormat::oldestVersion || version > MatchLogFormat::version)
     fail(MatchLogFormat::magicSize, "unsupported format version " + std::to_string(version) + " (this program reads versions " + std::to_string(MatchLogFormat::oldestVersion) + " to " + std::to_string(MatchLogFormat::version) + ")");
   offset = sizeof(fileHeader);
@@ -85,6 +85,13 @@ MatchLogFormat::RecordType MatchLogReader::next()
   {
     if(!readRecord())
       fail(size, "truncated: the end record is missing after record " + std::to_string(recordNumber) + ", the file ends at " + std::to_string(size));
+    if(recordType == MatchLogFormat::blockRecord && version >= MatchLogFormat::firstBlockVersion)
+    {
+      if(inBlock)
+        fail(recordOffset, where() + ": a block record inside a compressed block");
+      unpackBlock();
+      continue;
+    }
     switch(recordType)
     {
       case MatchLogFormat::headerRecord:
@@ -98,6 +105,8 @@ MatchLogFormat::RecordType MatchLogReader::next()
         ++events;
         return MatchLogFormat::eventRecord;
       case MatchLogFormat::endRecord:
+        if(inBlock)
+          fail(recordOffset, where() + ": an end record inside a compressed block");
         decodeOwn(theEnd);
         if(theEnd.frames != frames || theEnd.events != events)
           fail(recordOffset, where() + ": the end record counts " + std::to_string(theEnd.frames) + " frames and " + std::to_string(theEnd.events) + " events, the file has " + std::to_string(frames) + " and " + std::to_string(events));
@@ -114,6 +123,8 @@ MatchLogFormat::RecordType MatchLogReader::next()
         theAddition.type = recordType;
         theAddition.number = recordNumber;
         theAddition.offset = recordOffset;
+        theAddition.inBlock = inBlock;
+        theAddition.blockOffset = blockRecordOffset;
         theAddition.payload.assign(record, MatchLogFormat::recordHeadSize, record.size() - MatchLogFormat::recordOverhead);
         return static_cast<MatchLogFormat::RecordType>(recordType);
     }
@@ -123,6 +134,12 @@ MatchLogFormat::RecordType MatchLogReader::next()
 
 bool MatchLogReader::readRecord()
 {
+  if(inBlock)
+  {
+    if(readRecordFromBlock())
+      return true;
+    inBlock = false;
+  }
   if(offset == size)
     return false;
   recordOffset = offset;
@@ -151,6 +168,68 @@ bool MatchLogReader::readRecord()
   return true;
 }
 
+bool MatchLogReader::readRecordFromBlock()
+{
+  if(blockPosition == block.size())
+    return false;
+  ++recordNumber;
+  blockRecordOffset = blockPosition;
+  const std::size_t left = block.size() - blockPosition;
+  const std::string blockEnd = ", the block's content ends at byte " + std::to_string(block.size());
+  if(left < MatchLogFormat::recordOverhead)
+    fail(recordOffset, "truncated: " + where() + " needs at least " + std::to_string(MatchLogFormat::recordOverhead) + " bytes" + blockEnd);
+  BinaryReader head(block.data() + blockPosition, MatchLogFormat::recordHeadSize, "the record head");
+  recordType = head.u8();
+  const std::uint32_t length = head.u32();
+  if(length > MatchLogFormat::maxPayloadLength)
+    fail(recordOffset, where() + ": a payload length of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(MatchLogFormat::maxPayloadLength) + " (corrupted)");
+  const std::size_t recordSize = MatchLogFormat::recordOverhead + length;
+  if(left < recordSize)
+    fail(recordOffset, "truncated: " + where() + " needs " + std::to_string(recordSize) + " bytes" + blockEnd);
+  record.assign(block, blockPosition, recordSize);
+  if(!endsWithCrc32(record.data(), record.size()))
+    fail(recordOffset, where() + ": checksum mismatch (corrupted)");
+  blockPosition += recordSize;
+  return true;
+}
+
+void MatchLogReader::unpackBlock()
+{
+  const char* payload = record.data() + MatchLogFormat::recordHeadSize;
+  const std::size_t payloadSize = record.size() - MatchLogFormat::recordOverhead;
+  if(payloadSize < 4)
+    fail(recordOffset, where() + ": a block record of " + std::to_string(payloadSize) + " bytes has no content size (corrupted)");
+  const std::uint32_t contentSize = BinaryReader(payload, 4, "the block record").u32();
+  if(contentSize > MatchLogFormat::maxBlockContentSize)
+    fail(recordOffset, where() + ": a block content of " + std::to_string(contentSize) + " bytes is over the limit of " + std::to_string(MatchLogFormat::maxBlockContentSize) + " (corrupted)");
+  const char* frame = payload + 4;
+  const std::size_t frameSize = payloadSize - 4;
+  const unsigned long long declared = ZSTD_getFrameContentSize(frame, frameSize);
+  if(declared != contentSize)
+    fail(recordOffset, where() + ": the compressed block " + (declared == ZSTD_CONTENTSIZE_ERROR || declared == ZSTD_CONTENTSIZE_UNKNOWN ? std::string("is no zstd frame of known size") : "holds " + std::to_string(declared) + " bytes") + ", its record says " + std::to_string(contentSize) + " (corrupted)");
+  if(!decompressor)
+    decompressor.reset(ZSTD_createDCtx());
+  if(!decompressor)
+    fail(recordOffset, where() + ": cannot set up the zstd decompressor");
+  block.resize(contentSize);
+  const std::size_t unpacked = ZSTD_decompressDCtx(decompressor.get(), block.data(), block.size(), frame, frameSize);
+  if(ZSTD_isError(unpacked) || unpacked != contentSize)
+    fail(recordOffset, where() + ": the compressed block does not decompress (" + (ZSTD_isError(unpacked) ? ZSTD_getErrorName(unpacked) : "too short") + ", corrupted)");
+  blockPosition = 0;
+  inBlock = true;
+  --recordNumber; // Records are numbered as if they stood in the file: the block is not one of them.
+}
+
+MatchLogRecord MatchLogReader::place() const
+{
+  MatchLogRecord current;
+  current.number = recordNumber;
+  current.offset = recordOffset;
+  current.inBlock = inBlock;
+  current.blockOffset = blockRecordOffset;
+  return current;
+}
+
 template<typename... Arguments> void MatchLogReader::decodeOwn(Arguments&&... arguments)
 {
   try
@@ -159,18 +238,22 @@ template<typename... Arguments> void MatchLogReader::decodeOwn(Arguments&&... ar
   }
   catch(const BinaryReadError& error)
   {
-    payloadFailure(path, recordNumber, recordOffset, error);
+    payloadFailure(path, place(), error);
   }
 }
 
-void MatchLogReader::payloadFailure(const std::string& path, std::uint64_t number, std::uint64_t offset, const BinaryReadError& error)
+void MatchLogReader::payloadFailure(const std::string& path, const MatchLogRecord& place, const BinaryReadError& error)
 {
-  throw MatchLogError(path, offset + MatchLogFormat::recordHeadSize + error.offset, where(number, offset) + ": " + error.what());
+  // In a block the file offset is the block's (its content is compressed); where() names the byte of the content.
+  const std::uint64_t at = place.inBlock ? place.offset : place.offset + MatchLogFormat::recordHeadSize + error.offset;
+  throw MatchLogError(path, at, where(place) + ": " + error.what());
 }
 
-std::string MatchLogReader::where(std::uint64_t number, std::uint64_t offset)
+std::string MatchLogReader::where(const MatchLogRecord& place)
 {
-  return "record " + std::to_string(number) + " at byte " + std::to_string(offset);
+  if(place.inBlock)
+    return "record " + std::to_string(place.number) + " (byte " + std::to_string(place.blockOffset) + " of the compressed block at byte " + std::to_string(place.offset) + ")";
+  return "record " + std::to_string(place.number) + " at byte " + std::to_string(place.offset);
 }
 
 void MatchLogReader::fail(std::uint64_t at, const std::string& message) const

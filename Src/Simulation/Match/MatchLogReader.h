@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include <zstd.h>
 
 /** A whole match log. */
 struct MatchLog
@@ -73,12 +74,21 @@ private:
   /** Decodes the payload of the current record, one of the log's own, turning payload errors into MatchLogErrors. */
   template<typename... Arguments> void decodeOwn(Arguments&&... arguments);
 
-  /** The MatchLogError of a payload error in record number at byte offset. */
-  [[noreturn]] static void payloadFailure(const std::string& path, std::uint64_t number, std::uint64_t offset, const BinaryReadError& error);
+  /** Takes the next record of the current block into record; false once the block is used up. */
+  bool readRecordFromBlock();
 
-  /** "record N at byte X". */
-  static std::string where(std::uint64_t number, std::uint64_t offset);
-  std::string where() const { return where(recordNumber, recordOffset); }
+  /** Decompresses the block record just read into block. */
+  void unpackBlock();
+
+  /** The MatchLogError of a payload error in a record (its place: number, offset, block). */
+  [[noreturn]] static void payloadFailure(const std::string& path, const MatchLogRecord& place, const BinaryReadError& error);
+
+  /** "record N at byte X", or "record N (byte Y of the compressed block at byte X)". */
+  static std::string where(const MatchLogRecord& place);
+  std::string where() const { return where(place()); }
+
+  /** The current record's place (a MatchLogRecord without type and payload). */
+  MatchLogRecord place() const;
 
   [[noreturn]] void fail(std::uint64_t at, const std::string& message) const;
 
@@ -95,7 +105,17 @@ private:
   std::uint64_t recordNumber = 0; /**< of the current record, the header record is 1 */
   std::uint8_t recordType = 0;
   std::vector<std::uint8_t> additionTypes; /**< The additions next() returns */
+  std::uint32_t version = 0; /**< of the file */
   std::string record; /**< The current record: type, length, payload, CRC */
+  std::string block; /**< The content of the current compressed block: records */
+  std::size_t blockPosition = 0; /**< Where its next record starts */
+  std::uint64_t blockRecordOffset = 0; /**< Where the current record starts in it */
+  bool inBlock = false; /**< Whether the records come from block */
+  struct Decompressor
+  {
+    void operator()(ZSTD_DCtx* context) const { ZSTD_freeDCtx(context); }
+  };
+  std::unique_ptr<ZSTD_DCtx, Decompressor> decompressor;
   MatchLogHeader theHeader;
   MatchLogFrame theFrame;
   MatchLogEvent theEvent;
@@ -115,6 +135,6 @@ template<typename Decode> auto MatchLogReader::decode(const std::string& path, c
   }
   catch(const BinaryReadError& error)
   {
-    payloadFailure(path, record.number, record.offset, error);
+    payloadFailure(path, record, error);
   }
 }

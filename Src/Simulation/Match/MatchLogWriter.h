@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <zstd.h>
 
 class MatchLogWriter
 {
@@ -25,7 +26,14 @@ public:
    * Throws std::runtime_error (naming the file and the reason) if that fails, and
    * std::invalid_argument if the header is more than the format can hold (nothing is created then).
    */
-  MatchLogWriter(const std::string& path, const MatchLogHeader& header);
+  /** How the records between header and end are written. */
+  enum class Packing
+  {
+    blocks, /**< In zstd-compressed blocks (MatchLogFormat::blockRecord) */
+    records, /**< Each record as it is, uncompressed (still version 3: for reading a log byte by byte) */
+  };
+
+  MatchLogWriter(const std::string& path, const MatchLogHeader& header, Packing packing = Packing::blocks);
 
   /** Removes the .part file unless close() has succeeded. */
   ~MatchLogWriter();
@@ -34,8 +42,9 @@ public:
   MatchLogWriter& operator=(const MatchLogWriter&) = delete;
 
   /**
-   * Append a record. The data are buffered and handed to the system whenever
-   * MatchLogFormat::flushSize bytes have gathered. A frame must have as many robots as the header.
+   * Append a record. The records are gathered into a block, which is compressed into one block
+   * record and handed to the system whenever MatchLogFormat::blockContentSize bytes have gathered
+   * (and at close()). A frame must have as many robots as the header.
    * Throws std::runtime_error if writing fails (after which the writer refuses to go on),
    * std::invalid_argument for data the format cannot hold (nothing is written then).
    */
@@ -67,11 +76,14 @@ public:
   bool closed() const { return isClosed; }
 
 private:
-  /** Append one record (type, length, payload, CRC) to the buffer. */
-  void append(std::uint8_t type, const Encode& encode);
+  /** Append one record (type, length, payload, CRC) to target (the buffer or the block). */
+  void append(std::string& target, std::uint8_t type, const Encode& encode);
 
-  /** Hands the buffer to the system once it holds MatchLogFormat::flushSize bytes. */
-  void flushIfFull();
+  /** Compresses the block once it holds MatchLogFormat::blockContentSize bytes. */
+  void packIfFull();
+
+  /** Appends the block's records as one compressed block record to the buffer and hands it to the system. */
+  void packBlock();
 
   /** Throws std::logic_error after close(), std::runtime_error after a failed write. */
   void checkWritable() const;
@@ -83,7 +95,13 @@ private:
   std::unique_ptr<OutputFile> file;
   std::size_t robotCount; /**< The number of robots every frame has */
   std::string buffer;
-  std::string payload; /**< Of the record being appended */
+  std::string block; /**< The records of the next block, uncompressed */
+  std::string compressed; /**< The last block's zstd frame */
+  struct Compressor
+  {
+    void operator()(ZSTD_CCtx* context) const { ZSTD_freeCCtx(context); }
+  };
+  std::unique_ptr<ZSTD_CCtx, Compressor> compressor; /**< nullptr: Packing::records */
   std::uint32_t frameCount = 0;
   std::uint32_t eventCount = 0;
   std::uint32_t additionCount = 0;

@@ -3,7 +3,7 @@
  *
  * The CRC-32 of mcsda's binary files (match log records, dataset, training checkpoint): IEEE
  * 802.3 polynomial (reflected 0xEDB88320), initial value and final XOR 0xFFFFFFFF, as zlib's
- * crc32(), computed with a 256-entry table.
+ * crc32(), computed eight bytes at a time with eight 256-entry tables.
  */
 
 #pragma once

@@ -27,6 +27,7 @@
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
+#include <zstd.h>
 
 using namespace MatchLogTestSupport;
 
@@ -140,9 +141,9 @@ namespace
     return match;
   }
 
-  void writeMatch(const std::string& path, const TestMatch& match)
+  void writeMatch(const std::string& path, const TestMatch& match, MatchLogWriter::Packing packing = MatchLogWriter::Packing::blocks)
   {
-    MatchLogWriter writer(path, match.header);
+    MatchLogWriter writer(path, match.header, packing);
     std::size_t event = 0;
     for(std::size_t i = 0; i < match.frames.size(); ++i)
     {
@@ -329,7 +330,7 @@ TEST(MatchLogTest, IdenticalInputGivesIdenticalFiles)
   writeMatch(files.path("a.log"), match);
   writeMatch(files.path("b.log"), match);
   const Bytes a = readBytes(files.path("a.log"));
-  EXPECT_GT(a.size(), 500u * 10u * 25u);
+  EXPECT_EQ(MatchLogReader::read(files.path("a.log")).frames.size(), 500u);
   EXPECT_TRUE(a == readBytes(files.path("b.log")));
   TestMatch other = match;
   other.frames[250].robots[3].headPan += 1.f;
@@ -355,14 +356,14 @@ TEST(MatchLogTest, BytesAreAsDocumented)
   event.x = 1.f;
   event.y = -2.5f;
   {
-    MatchLogWriter writer(files.path("bytes.log"), header);
+    MatchLogWriter writer(files.path("bytes.log"), header, MatchLogWriter::Packing::records);
     writer.write(event);
     const std::uint8_t score[2] = {7, 9};
     writer.close(0x0A0B0C0D, score);
   }
   const Bytes log = readBytes(files.path("bytes.log"));
   ASSERT_EQ(log.size(), 12u + (9 + 41) + (9 + 19) + (9 + 14));
-  EXPECT_EQ(log.substr(0, 12), Bytes("MCSDALOG\x02\x00\x00\x00", 12));
+  EXPECT_EQ(log.substr(0, 12), Bytes("MCSDALOG\x03\x00\x00\x00", 12));
   const Bytes headerRecord = log.substr(12, 50);
   EXPECT_EQ(headerRecord.substr(0, 5), Bytes("\x01\x29\x00\x00\x00", 5));
   EXPECT_EQ(headerRecord.substr(5, 8), Bytes("\x88\x77\x66\x55\x44\x33\x22\x11", 8));
@@ -384,16 +385,17 @@ TEST(MatchLogWriterTest, WritesToThePartFileUntilClose)
 {
   const TemporaryFolder files;
   const std::string path = files.path("match.log");
-  const TestMatch match = makeMatch(10, 400);
+  const TestMatch match = makeMatch(10, 4000);
   {
     MatchLogWriter writer(path, match.header);
     EXPECT_EQ(writer.partPath(), path + ".part");
     EXPECT_TRUE(fs::exists(path + ".part"));
     EXPECT_FALSE(fs::exists(path));
+    const auto headerOnly = fs::file_size(path + ".part");
     for(const MatchLogFrame& frame : match.frames)
       writer.write(frame);
-    // 400 frames of about 400 bytes: at least one 64 KB flush has reached the file.
-    EXPECT_GE(fs::file_size(path + ".part"), MatchLogFormat::flushSize);
+    // 4000 frames of about 400 bytes: at least one compressed block of 1 MiB has reached the file.
+    EXPECT_GT(fs::file_size(path + ".part"), headerOnly);
     EXPECT_FALSE(fs::exists(path));
     writer.close(1000, match.score);
     EXPECT_TRUE(writer.closed());
@@ -402,7 +404,7 @@ TEST(MatchLogWriterTest, WritesToThePartFileUntilClose)
     EXPECT_THROW(writer.write(match.frames[0]), std::logic_error);
   }
   EXPECT_TRUE(fs::exists(path)); // The destructor leaves a closed log alone.
-  EXPECT_EQ(MatchLogReader::read(path).frames.size(), 400u);
+  EXPECT_EQ(MatchLogReader::read(path).frames.size(), 4000u);
 }
 
 TEST(MatchLogWriterTest, DestructorWithoutCloseLeavesNothing)
@@ -572,7 +574,7 @@ TEST(MatchLogWriterTest, RefusesWhatTheFormatCannotHold)
 TEST(MatchLogReaderTest, EveryCutIsReportedAsTruncation)
 {
   const TemporaryFolder files;
-  writeMatch(files.path("small.log"), makeMatch(2, 3));
+  writeMatch(files.path("small.log"), makeMatch(2, 3), MatchLogWriter::Packing::records);
   const Bytes log = readBytes(files.path("small.log"));
   const std::vector<std::size_t> starts = recordStarts(log);
   ASSERT_EQ(starts.size(), 1u + 3u + 2u + 1u); // Header, 3 frames, 2 events, end.
@@ -600,7 +602,7 @@ TEST(MatchLogReaderTest, EveryCutIsReportedAsTruncation)
 TEST(MatchLogReaderTest, FlippedByteInEveryRecordIsAChecksumMismatch)
 {
   const TemporaryFolder files;
-  writeMatch(files.path("small.log"), makeMatch(2, 3));
+  writeMatch(files.path("small.log"), makeMatch(2, 3), MatchLogWriter::Packing::records);
   const Bytes log = readBytes(files.path("small.log"));
   const std::vector<std::size_t> starts = recordStarts(log);
   for(std::size_t r = 0; r < starts.size(); ++r)
@@ -656,11 +658,11 @@ TEST(MatchLogReaderTest, FutureVersionIsUnsupported)
   const TemporaryFolder files;
   writeMatch(files.path("good.log"), makeMatch(2, 3));
   const Bytes log = readBytes(files.path("good.log"));
-  writeBytes(files.path("future.log"), fileHeader(3) + log.substr(12));
+  writeBytes(files.path("future.log"), fileHeader(4) + log.substr(12));
   const MatchLogError error = readError(files.path("future.log"));
-  EXPECT_EQ(error.message(), "unsupported format version 3 (this program reads versions 1 to 2)");
+  EXPECT_EQ(error.message(), "unsupported format version 4 (this program reads versions 1 to 3)");
   writeBytes(files.path("none.log"), fileHeader(0) + log.substr(12));
-  EXPECT_EQ(readError(files.path("none.log")).message(), "unsupported format version 0 (this program reads versions 1 to 2)");
+  EXPECT_EQ(readError(files.path("none.log")).message(), "unsupported format version 0 (this program reads versions 1 to 3)");
   EXPECT_EQ(error.offset(), 8u);
 }
 
@@ -684,7 +686,7 @@ TEST(MatchLogReaderTest, UnknownRecordWithAGoodChecksumIsSkipped)
 {
   const TemporaryFolder files;
   const TestMatch match = makeMatch(2, 3);
-  writeMatch(files.path("good.log"), match);
+  writeMatch(files.path("good.log"), match, MatchLogWriter::Packing::records);
   const Bytes log = readBytes(files.path("good.log"));
   const std::vector<std::size_t> starts = recordStarts(log);
   // A later version's annotation after the header and another before the end record.
@@ -712,7 +714,7 @@ TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
   const TemporaryFolder files;
   const std::string path = files.path("additions.log");
   {
-    MatchLogWriter writer(path, makeHeader(2));
+    MatchLogWriter writer(path, makeHeader(2), MatchLogWriter::Packing::records);
     writer.write(makeFrame(0, 2));
     writer.write(200, [](std::string& payload) { payload += "annotation"; });
     EXPECT_THROW(writer.write(MatchLogFormat::frameRecord, [](std::string&) {}), std::invalid_argument);
@@ -750,6 +752,33 @@ TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
   {
     EXPECT_EQ(error.message(), "record 3 at byte " + std::to_string(annotation.offset) + ": the annotation payload (10 bytes) ends inside its text");
     EXPECT_EQ(error.offset(), annotation.offset + 5 + 8);
+  }
+
+  // In a compressed block: the same record number, its byte in the block, the block's byte in the file.
+  const std::string packed = files.path("packed.log");
+  {
+    MatchLogWriter writer(packed, makeHeader(2));
+    writer.write(makeFrame(0, 2));
+    writer.write(200, [](std::string& payload) { payload += "annotation"; });
+    const std::uint8_t score[2] = {0, 0};
+    writer.close(10, score);
+  }
+  const MatchLogRecord inBlock = MatchLogReader::read(packed, {200}).additions.at(0);
+  EXPECT_TRUE(inBlock.inBlock);
+  EXPECT_EQ(inBlock.number, 3u);
+  EXPECT_EQ(inBlock.payload, "annotation");
+  try
+  {
+    MatchLogReader::decode(packed, inBlock, [](const char* data, std::size_t size) {
+      BinaryReader in = MatchLogPayload::reader(data, size, "annotation", "its text");
+      return in.u64() + in.u64();
+    });
+    ADD_FAILURE() << "decoded";
+  }
+  catch(const MatchLogError& error)
+  {
+    EXPECT_EQ(error.message(), "record 3 (byte " + std::to_string(inBlock.blockOffset) + " of the compressed block at byte " + std::to_string(inBlock.offset) + "): the annotation payload (10 bytes) ends inside its text");
+    EXPECT_EQ(error.offset(), inBlock.offset);
   }
 }
 
@@ -864,7 +893,7 @@ TEST(MatchLogCommandTest, InfoPrintsTheSummary)
   std::string out, err;
   ASSERT_EQ(runLog({"info", files.path("match.log")}, out, err), 0) << err;
   EXPECT_EQ(err, "");
-  for(const std::string& line : {files.path("match.log") + ": match log, format version 2, " + std::to_string(fs::file_size(files.path("match.log"))) + " bytes\n",
+  for(const std::string& line : {files.path("match.log") + ": match log, format version 3, " + std::to_string(fs::file_size(files.path("match.log"))) + " bytes\n",
         std::string("seed: 81985529216486895\n"), std::string("scene: Config/Scenes/Game5vs5.ros2\n"), std::string("robots: 5 + 5\n"),
         std::string("team 1 (team number 5): 5 robots, scenario Default\n"), std::string("team 2 (team number 65535): 5 robots, scenarios DirectAttack, Default\n"),
         std::string("  robot21: team 2 player 1, colour blue, scenario DirectAttack\n"), std::string("frames: 36\n"), std::string("duration: 0:20:34 (match time)\n"),
@@ -891,4 +920,83 @@ TEST(MatchLogCommandTest, BadLogPrintsTheErrorAndExitsWithTwo)
   EXPECT_EQ(err, "mcsda log: needs a command: info (see mcsda log --help)\n");
   EXPECT_EQ(runLog({"info"}, out, err), CommandLine::badInput);
   EXPECT_EQ(err, "mcsda log info: FILE is required (see mcsda log info --help)\n");
+}
+
+namespace
+{
+  /** A block record around records, compressed as the writer does; contentSize as given (or the true one). */
+  Bytes makeBlock(const Bytes& records, long long contentSize = -1)
+  {
+    Bytes frame(ZSTD_compressBound(records.size()), '\0');
+    frame.resize(ZSTD_compress(frame.data(), frame.size(), records.data(), records.size(), MatchLogFormat::compressionLevel));
+    return makeRecord(MatchLogFormat::blockRecord, u32(static_cast<std::uint32_t>(contentSize < 0 ? records.size() : contentSize)) + frame);
+  }
+}
+
+TEST(MatchLogTest, BlocksHoldTheSameRecordsInAFractionOfTheBytes)
+{
+  const TemporaryFolder files;
+  const TestMatch match = makeMatch(10, 6000);
+  writeMatch(files.path("blocks.log"), match);
+  writeMatch(files.path("records.log"), match, MatchLogWriter::Packing::records);
+  const MatchLog blocks = MatchLogReader::read(files.path("blocks.log")), records = MatchLogReader::read(files.path("records.log"));
+  ASSERT_EQ(blocks.frames.size(), match.frames.size());
+  for(std::size_t i = 0; i < match.frames.size(); ++i)
+    expectEqual(blocks.frames[i], match.frames[i]);
+  ASSERT_EQ(blocks.events.size(), records.events.size());
+  EXPECT_EQ(blocks.end.frames, 6000u);
+  const Bytes log = readBytes(files.path("blocks.log"));
+  EXPECT_GE(recordStarts(log).size(), 1u + 2u + 1u) << "header, at least two blocks of 1 MiB, end";
+  EXPECT_LT(log.size() * 2, fs::file_size(files.path("records.log")));
+}
+
+TEST(MatchLogReaderTest, EveryCutOfACompressedLogIsTruncation)
+{
+  const TemporaryFolder files;
+  writeMatch(files.path("small.log"), makeMatch(2, 30));
+  const Bytes log = readBytes(files.path("small.log"));
+  ASSERT_EQ(recordStarts(log).size(), 3u); // Header, one block, end.
+  for(std::size_t cut = 0; cut < log.size(); ++cut)
+  {
+    SCOPED_TRACE("cut at " + std::to_string(cut));
+    writeBytes(files.path("cut.log"), log.substr(0, cut));
+    EXPECT_EQ(readError(files.path("cut.log")).message().rfind("truncated: ", 0), 0u);
+  }
+}
+
+TEST(MatchLogReaderTest, ABlockIsCheckedInside)
+{
+  const TemporaryFolder files;
+  const MatchLogHeader header = makeHeader(2);
+  const Bytes start = fileHeader() + makeRecord(MatchLogFormat::headerRecord, payloadOf(header));
+  const std::string at = std::to_string(start.size());
+  const Bytes frame = makeRecord(MatchLogFormat::frameRecord, payloadOf(makeFrame(0, 2)));
+  const auto messageOf = [&](const Bytes& log) {
+    writeBytes(files.path("forged.log"), log);
+    return readError(files.path("forged.log")).message();
+  };
+  // Well formed: the frame is read from the block, numbered as if it stood in the file.
+  writeBytes(files.path("good.log"), start + makeBlock(frame + frame) + endRecord(2, 0));
+  EXPECT_EQ(MatchLogReader::read(files.path("good.log")).frames.size(), 2u);
+
+  Bytes badCrc = frame;
+  badCrc.back() ^= 1;
+  EXPECT_EQ(messageOf(start + makeBlock(frame + badCrc) + endRecord(2, 0)),
+    "record 3 (byte " + std::to_string(frame.size()) + " of the compressed block at byte " + at + "): checksum mismatch (corrupted)");
+  EXPECT_EQ(messageOf(start + makeBlock(endRecord(0, 0))), "record 2 (byte 0 of the compressed block at byte " + at + "): an end record inside a compressed block");
+  EXPECT_EQ(messageOf(start + makeBlock(makeBlock(frame)) + endRecord(1, 0)), "record 2 (byte 0 of the compressed block at byte " + at + "): a block record inside a compressed block");
+  EXPECT_EQ(messageOf(start + makeBlock(frame, static_cast<long long>(frame.size()) + 1) + endRecord(1, 0)),
+    "record 2 at byte " + at + ": the compressed block holds " + std::to_string(frame.size()) + " bytes, its record says " + std::to_string(frame.size() + 1) + " (corrupted)");
+  EXPECT_EQ(messageOf(start + makeRecord(MatchLogFormat::blockRecord, u32(3) + "abc") + endRecord(0, 0)),
+    "record 2 at byte " + at + ": the compressed block is no zstd frame of known size, its record says 3 (corrupted)");
+  EXPECT_EQ(messageOf(start + makeBlock(frame.substr(0, frame.size() - 2)) + endRecord(1, 0)),
+    "truncated: record 2 (byte 0 of the compressed block at byte " + at + ") needs " + std::to_string(frame.size()) + " bytes, the block's content ends at byte " + std::to_string(frame.size() - 2));
+  const MatchLogError inside = readError(files.path("forged.log"));
+  EXPECT_EQ(inside.offset(), start.size()) << "the error points at the block";
+
+  // Before version 3 a type-6 record was an addition's: skipped as any unknown addition.
+  writeBytes(files.path("version2.log"), fileHeader(2) + makeRecord(MatchLogFormat::headerRecord, payloadOf(header)) + makeRecord(MatchLogFormat::blockRecord, "not a block") + endRecord(0, 0));
+  MatchLogReader reader(files.path("version2.log"));
+  EXPECT_EQ(reader.next(), MatchLogFormat::endRecord);
+  EXPECT_EQ(reader.skippedRecords(), 1u);
 }

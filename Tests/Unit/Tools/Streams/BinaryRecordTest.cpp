@@ -18,6 +18,27 @@ TEST(Crc32Test, MatchesTheStandardCheckValue)
   EXPECT_EQ(Crc32::compute("The quick brown fox jumps over the lazy dog", 43), 0x414FA339u);
 }
 
+TEST(Crc32Test, EveryLengthAndAlignmentGivesTheBitwiseCrc)
+{
+  // The definition, one bit at a time, against the eight-bytes-at-a-time tables.
+  const auto bitwise = [](const unsigned char* bytes, std::size_t size) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for(std::size_t i = 0; i < size; ++i)
+    {
+      crc ^= bytes[i];
+      for(int bit = 0; bit < 8; ++bit)
+        crc = crc & 1 ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
+    }
+    return crc ^ 0xFFFFFFFFu;
+  };
+  unsigned char data[80];
+  for(std::size_t i = 0; i < sizeof(data); ++i)
+    data[i] = static_cast<unsigned char>(i * 151 + 7);
+  for(std::size_t start = 0; start < 8; ++start)
+    for(std::size_t size = 0; start + size <= sizeof(data); ++size)
+      ASSERT_EQ(Crc32::compute(data + start, size), bitwise(data + start, size)) << "from byte " << start << ", " << size << " bytes";
+}
+
 TEST(BinaryRecordTest, ValuesAreLittleEndianAndReadBack)
 {
   std::string bytes;
