@@ -42,8 +42,14 @@ MatchLogHeader MatchRecorder::header(const Match& match, const std::string& crea
 
 MatchLogFrame MatchRecorder::frame(const Match& match)
 {
-  const WorldState& state = match.state();
   MatchLogFrame frame;
+  fill(match, frame);
+  return frame;
+}
+
+void MatchRecorder::fill(const Match& match, MatchLogFrame& frame)
+{
+  const WorldState& state = match.state();
   frame.time = state.time;
   frame.state = state.game.state;
   frame.setPlay = state.game.setPlay;
@@ -56,11 +62,12 @@ MatchLogFrame MatchRecorder::frame(const Match& match)
   frame.ballY = state.ball.position.y();
   frame.ballVx = state.ball.velocity.x();
   frame.ballVy = state.ball.velocity.y();
+  frame.robots.resize(static_cast<std::size_t>(state.robotCount));
   for(int i = 0; i < state.robotCount; ++i)
   {
     const SimRobotState& robot = state.robots[i];
     const SimulatedRobot& simulated = match.robot(i);
-    MatchLogRobotFrame entry;
+    MatchLogRobotFrame& entry = frame.robots[static_cast<std::size_t>(i)];
     entry.x = robot.pose.translation.x();
     entry.y = robot.pose.translation.y();
     entry.rotation = robot.pose.rotation;
@@ -73,15 +80,18 @@ MatchLogFrame MatchRecorder::frame(const Match& match)
       : static_cast<std::int8_t>(-1);
     entry.headPan = robot.headPan;
     int depth = -1;
+    const std::string* skill = nullptr;
     for(const ActivationGraph::Node& node : simulated.activationGraph().graph)
       if(node.depth > depth)
       {
         depth = node.depth;
-        entry.skill = node.option;
+        skill = &node.option;
       }
-    frame.robots.push_back(entry);
+    if(skill)
+      entry.skill = *skill;
+    else
+      entry.skill.clear();
   }
-  return frame;
 }
 
 void MatchRecorder::record(const Match& match)
@@ -99,7 +109,10 @@ void MatchRecorder::record(const Match& match)
     writer.write(entry);
   }
   if(match.thoughtInLastStep())
-    writer.write(frame(match));
+  {
+    fill(match, current);
+    writer.write(current);
+  }
 }
 
 void MatchRecorder::close(const Match& match)

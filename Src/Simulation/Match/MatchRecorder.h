@@ -39,6 +39,10 @@ public:
   /** The current frame of a match. */
   static MatchLogFrame frame(const Match& match);
 
+  /** Overwrites frame with the current frame of a match, reusing its storage (no allocation once it has held as many robots and names). */
+  static void fill(const Match& match, MatchLogFrame& frame);
+
 private:
   MatchLogWriter writer;
+  MatchLogFrame current; /**< Refilled for every frame recorded */
 };

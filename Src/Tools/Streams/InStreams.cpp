@@ -28,9 +28,10 @@ void InMap::setMap(std::shared_ptr<const SimpleMap> newMap, const std::string& n
   streamName = newName;
   values.clear();
   records.clear();
+  used.clear();
   errors.clear();
   depth = 0;
-  values.push_back({&map->root(), ""});
+  values.push_back({&map->root(), "", 0});
 }
 
 void InMap::error(int line, const std::string& message)
@@ -52,7 +53,8 @@ bool InMap::select(const char* name)
   if(!value)
     return false;
   values.resize(1);
-  values.push_back({value, name});
+  selected = name;
+  values.push_back({value, selected.c_str(), 0});
   return true;
 }
 
@@ -60,8 +62,10 @@ std::string InMap::path() const
 {
   std::string result;
   for(const Frame& frame : values)
-    if(!frame.name.empty())
-      result += (result.empty() || frame.name[0] == '[' ? "" : ".") + frame.name;
+    if(!frame.name)
+      result += "[" + std::to_string(frame.index) + "]";
+    else if(*frame.name)
+      result += (result.empty() ? "" : ".") + std::string(frame.name);
   return result;
 }
 
@@ -73,21 +77,23 @@ void InMap::beginRecord()
     error(value->line, std::string("expected a record {...}, found ") + value->kindName());
     value = nullptr;
   }
-  records.push_back({value, std::vector<bool>(value ? value->fields.size() : 0, false)});
+  records.push_back({value, used.size(), 0});
+  used.resize(used.size() + (value ? value->fields.size() : 0), 0);
   ++depth;
 }
 
 void InMap::endRecord()
 {
-  const RecordFrame& frame = records.back();
+  const RecordFrame frame = records.back();
   if(frame.record)
-    for(std::size_t i = 0; i < frame.used.size(); ++i)
-      if(!frame.used[i])
+    for(std::size_t i = 0; i < frame.record->fields.size(); ++i)
+      if(!used[frame.usedStart + i])
       {
-        values.push_back({nullptr, frame.record->fields[i].first});
+        values.push_back({nullptr, frame.record->fields[i].first.c_str(), 0});
         errors.push_back(streamName + ":" + std::to_string(frame.record->fieldLines[i]) + ": unknown attribute '" + Messages::cut(path()) + "'");
         values.pop_back();
       }
+  used.resize(frame.usedStart);
   records.pop_back();
   if(--depth == 0 && !errors.empty())
   {
@@ -103,17 +109,23 @@ bool InMap::beginField(const char* name)
   RecordFrame& frame = records.back();
   if(!frame.record)
   {
-    values.push_back({nullptr, name});
+    values.push_back({nullptr, name, 0});
     return false;
   }
-  for(std::size_t i = 0; i < frame.record->fields.size(); ++i)
-    if(frame.record->fields[i].first == name)
+  const auto& fields = frame.record->fields;
+  for(std::size_t k = 0, i = frame.next; k < fields.size(); ++k, ++i)
+  {
+    if(i >= fields.size())
+      i = 0;
+    if(fields[i].first == name)
     {
-      frame.used[i] = true;
-      values.push_back({frame.record->fields[i].second.get(), name});
+      used[frame.usedStart + i] = 1;
+      frame.next = i + 1;
+      values.push_back({fields[i].second.get(), name, 0});
       return true;
     }
-  values.push_back({nullptr, name});
+  }
+  values.push_back({nullptr, name, 0});
   errors.push_back(streamName + ":" + std::to_string(frame.record->line) + ": missing attribute '" + Messages::cut(path()) + "'");
   return false;
 }
@@ -140,7 +152,7 @@ std::size_t InMap::beginArray()
 void InMap::beginElement(std::size_t index)
 {
   const SimpleMap::Value* array = values.back().value;
-  values.push_back({array && index < array->elements.size() ? array->elements[index].get() : nullptr, "[" + std::to_string(index) + "]"});
+  values.push_back({array && index < array->elements.size() ? array->elements[index].get() : nullptr, nullptr, index});
 }
 
 void InMap::endElement()

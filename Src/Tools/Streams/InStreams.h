@@ -87,15 +87,19 @@ private:
   struct Frame
   {
     const SimpleMap::Value* value; /**< The value selected (nullptr: missing or invalid). */
-    std::string name; /**< Attribute name or "[i]". */
+    const char* name; /**< Attribute name ("" for the root; it outlives the frame); nullptr: the element [index]. */
+    std::size_t index;
   };
   struct RecordFrame
   {
     const SimpleMap::Value* record; /**< nullptr: the record is invalid, nothing is reported inside. */
-    std::vector<bool> used;
+    std::size_t usedStart; /**< Where its attributes' flags start in used */
+    std::size_t next; /**< The attribute after the last one streamed: streaming follows the file's order, so it is tried first */
   };
   std::vector<Frame> values;
   std::vector<RecordFrame> records;
+  std::vector<char> used; /**< Per attribute of every open record: whether it was streamed (one vector, so no allocation per record) */
+  std::string selected; /**< The attribute select() chose */
   std::vector<std::string> errors;
   int depth = 0;
 };
