@@ -3,9 +3,11 @@
  *
  * The real-time factor of a full match: 2 x 10 min, 5 vs 5, the default scene, both teams'
  * full behaviour and simulated perception, on one core; with where the time goes. And the
- * cost of one world step and of copying a WorldState (what Monte Carlo rollouts pay).
+ * cost of one world step and of copying a WorldState (what Monte Carlo rollouts pay). And the
+ * heap allocations of a steady-state step (issue 17's target: none).
  */
 
+#include "AllocationCounter.h"
 #include "Simulation/Match/Match.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/SimWorld.h"
@@ -91,7 +93,26 @@ namespace
   }
 }
 
+/** After a minute of play, the allocations (operator new) per step and per behaviour frame of the default match. */
+static void SteadyStateAllocations(benchmark::State& state)
+{
+  Match match(defaultMatch());
+  while(match.state().time < 60000)
+    match.step();
+  std::uint64_t allocations = 0, behaviourFrames = 0;
+  for(auto _ : state)
+  {
+    const std::uint64_t before = AllocationCounter::count();
+    match.step();
+    allocations += AllocationCounter::count() - before;
+    behaviourFrames += match.thoughtInLastStep() ? 1 : 0;
+  }
+  state.counters["perStep"] = static_cast<double>(allocations) / static_cast<double>(state.iterations());
+  state.counters["perBehaviourFrame"] = behaviourFrames ? static_cast<double>(allocations) / static_cast<double>(behaviourFrames) : 0.0;
+}
+
 BENCHMARK(FullMatch5vs5)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(FullMatch5vs5Profiled)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(WorldStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(CopyWorldState)->Unit(benchmark::kNanosecond);
+BENCHMARK(SteadyStateAllocations)->Unit(benchmark::kMicrosecond)->Iterations(3000);

@@ -52,20 +52,20 @@ std::string DefenderPolicy::check() const
     for(std::size_t i = 0; i < nodes.size(); ++i)
     {
       const DefenderPolicyNode& node = nodes[i];
-      const std::string where = "tree " + std::to_string(t) + " node " + std::to_string(i) + ": ";
+      const auto where = [&] { return "tree " + std::to_string(t) + " node " + std::to_string(i) + ": "; }; // built only for an error
       if(node.feature == -1)
       {
         if(node.action >= DefenderAction::numOfActions)
-          return where + "action " + std::to_string(static_cast<int>(node.action)) + " does not exist (0 .. " + std::to_string(DefenderAction::numOfActions - 1) + ")";
+          return where() + "action " + std::to_string(static_cast<int>(node.action)) + " does not exist (0 .. " + std::to_string(DefenderAction::numOfActions - 1) + ")";
         continue;
       }
       if(node.feature < 0 || node.feature >= DefenderFeatures::goalLineCount)
-        return where + "feature " + std::to_string(node.feature) + " does not exist (-1 for a leaf, 0 .. " + std::to_string(DefenderFeatures::goalLineCount - 1) + ")";
+        return where() + "feature " + std::to_string(node.feature) + " does not exist (-1 for a leaf, 0 .. " + std::to_string(DefenderFeatures::goalLineCount - 1) + ")";
       if(!std::isfinite(node.threshold))
-        return where + "threshold " + std::to_string(node.threshold) + " must be finite";
+        return where() + "threshold " + std::to_string(node.threshold) + " must be finite";
       for(const int child : {node.below, node.above})
         if(child <= static_cast<int>(i) || child >= static_cast<int>(nodes.size()))
-          return where + "child " + std::to_string(child) + " must be after the node and inside the tree (" + std::to_string(nodes.size()) + " nodes)";
+          return where() + "child " + std::to_string(child) + " must be after the node and inside the tree (" + std::to_string(nodes.size()) + " nodes)";
     }
   }
   return "";

@@ -27,8 +27,8 @@ void BaselineTeamBehaviorControl::update(TeamBehaviorStatus& teamBehaviorStatus)
 
   // The active field players: the robot itself (unless penalised) and its active teammates.
   const bool active = theRobotInfo.penalty == PENALTY_NONE;
-  std::vector<Candidate> candidates;
-  std::vector<int> fieldPlayers;
+  candidates.clear();
+  fieldPlayers.clear();
   if(active && theRobotInfo.number != 1)
   {
     fieldPlayers.push_back(theRobotInfo.number);

@@ -62,4 +62,8 @@ class BaselineTeamBehaviorControl : public BaselineTeamBehaviorControlBase
 
   /** The number of the ball player among the candidates (-1 if there are none). */
   int chooseBallPlayer(const std::vector<Candidate>& candidates) const;
+
+  // Scratch of update(), kept between frames so that a frame allocates nothing.
+  std::vector<Candidate> candidates;
+  std::vector<int> fieldPlayers;
 };

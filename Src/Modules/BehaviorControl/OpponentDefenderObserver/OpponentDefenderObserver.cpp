@@ -143,15 +143,9 @@ bool OpponentDefenderObserver::nearTeammate(const Vector2f& onField) const
 int OpponentDefenderObserver::identify() const
 {
   // The robots in the opponent half that may be opponents: those told opponents, and those too far away to be told apart.
-  struct Candidate
-  {
-    int index;
-    Vector2f onField;
-    float toGoal;
-    bool known;
-  };
   const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
-  std::vector<Candidate> candidates;
+  std::vector<Candidate>& candidates = identifyCandidates;
+  candidates.clear();
   for(std::size_t i = 0; i < theObstacleModel.obstacles.size(); ++i)
   {
     const Obstacle& obstacle = theObstacleModel.obstacles[i];
@@ -211,8 +205,10 @@ bool OpponentDefenderObserver::track()
   const float dt = lastTrackUpdate ? static_cast<float>(theFrameInfo.time - lastTrackUpdate) / 1000.f : 0.f;
   lastTrackUpdate = theFrameInfo.time;
   const float decay = evidenceTimeConstant > 0.f ? std::exp(-dt / evidenceTimeConstant) : 0.f;
-  std::vector<int> candidates;
-  std::vector<Vector2f> inOdometry;
+  std::vector<int>& candidates = trackCandidates;
+  std::vector<Vector2f>& inOdometry = trackInOdometry;
+  candidates.clear();
+  inOdometry.clear();
   for(std::size_t i = 0; i < theObstacleModel.obstacles.size(); ++i)
   {
     const Obstacle& obstacle = theObstacleModel.obstacles[i];
@@ -221,8 +217,10 @@ bool OpponentDefenderObserver::track()
     candidates.push_back(static_cast<int>(i));
     inOdometry.push_back(theOdometryData * obstacle.center);
   }
-  std::vector<bool> taken(candidates.size(), false);
-  std::vector<Track> kept;
+  std::vector<char>& taken = trackTaken;
+  taken.assign(candidates.size(), 0);
+  std::vector<Track>& kept = keptTracks;
+  kept.clear();
   for(Track& t : tracks)
   {
     t.obstacle = -1;
@@ -245,7 +243,7 @@ bool OpponentDefenderObserver::track()
     {
       if(second < best + ambiguityDistance || taken[bestIndex])
         continue; // two robots close together: which one is it now?
-      taken[bestIndex] = true;
+      taken[bestIndex] = 1;
       t.obstacle = candidates[bestIndex];
       t.inOdometry = inOdometry[bestIndex];
       t.onField = theRobotPose * theObstacleModel.obstacles[t.obstacle].center;

@@ -185,6 +185,21 @@ private:
     int obstacle; /**< Its obstacle in this frame, -1 if none. */
   };
   std::vector<Track> tracks; /**< All robots in sight that are not teammates. */
+
+  /** A robot that identify() considers. */
+  struct Candidate
+  {
+    int index;
+    Vector2f onField;
+    float toGoal;
+    bool known;
+  };
+  // Scratch of identify() and track(), kept between frames so that a frame allocates nothing.
+  mutable std::vector<Candidate> identifyCandidates;
+  std::vector<int> trackCandidates;
+  std::vector<Vector2f> trackInOdometry;
+  std::vector<char> trackTaken;
+  std::vector<Track> keptTracks;
   unsigned lastTrackUpdate = 0;
   bool tracking = false; /**< A track is the defender's by its evidence. */
   int trackNumber = 0; /**< The number of the newest track. */
