@@ -13,10 +13,16 @@ namespace
   thread_local const std::string* currentConfigDirectory = nullptr;
 }
 
-Global::Scope::Scope(const Settings& settings, const std::string& configDirectory) : previousSettings(currentSettings), previousConfigDirectory(currentConfigDirectory), configDirectory(configDirectory)
+Global::Scope::Scope(const Settings& settings, const std::string& configDirectory) : previousSettings(currentSettings), previousConfigDirectory(currentConfigDirectory)
 {
   currentSettings = &settings;
-  currentConfigDirectory = &this->configDirectory;
+  currentConfigDirectory = &configDirectory;
+}
+
+Global::Scope::Scope(const Settings& settings, std::string&& configDirectory) : previousSettings(currentSettings), previousConfigDirectory(currentConfigDirectory), kept(std::move(configDirectory))
+{
+  currentSettings = &settings;
+  currentConfigDirectory = &kept;
 }
 
 Global::Scope::~Scope()

@@ -19,7 +19,10 @@ public:
   class Scope
   {
   public:
+    /** configDirectory must outlive the scope: it is referred to, not copied (a robot's frame allocates nothing here). */
     Scope(const Settings& settings, const std::string& configDirectory);
+    /** A temporary name is kept by the scope. */
+    Scope(const Settings& settings, std::string&& configDirectory);
     ~Scope();
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
@@ -27,7 +30,7 @@ public:
   private:
     const Settings* previousSettings;
     const std::string* previousConfigDirectory;
-    std::string configDirectory;
+    std::string kept; /**< The name given as a temporary */
   };
 
   /** The current robot's settings (defaults if no scope is active). */

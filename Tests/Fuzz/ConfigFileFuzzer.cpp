@@ -42,7 +42,8 @@ namespace
   {
     static const FieldDimensions field = [] {
       Settings settings;
-      Global::Scope scope(settings, MCSDA_SOURCE_DIR "/Config");
+      const std::string config = MCSDA_SOURCE_DIR "/Config";
+      Global::Scope scope(settings, config);
       FieldDimensions dimensions;
       dimensions.load();
       return dimensions;

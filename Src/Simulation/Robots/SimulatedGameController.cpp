@@ -25,10 +25,15 @@ void SimulatedGameController::fillTeam(const SimModel& model, const WorldState& 
   teamInfo.teamColor = TEAM_BLUE;
   for(RoboCup::RobotInfo& player : teamInfo.players)
     player = RoboCup::RobotInfo{PENALTY_NONE, 0};
-  for(int i = 0; i < state.robotCount; ++i)
+  for(int i = state.robotCount - 1; i >= 0; --i) // the team's last robot names its colour
     if(model.robots[i].team == team)
     {
       teamInfo.teamColor = teamColor(model.robots[i].teamColor, team);
+      break;
+    }
+  for(int i = 0; i < state.robotCount; ++i)
+    if(model.robots[i].team == team)
+    {
       const int number = model.robots[i].number;
       if(number < 1 || number > MAX_NUM_PLAYERS)
         continue;

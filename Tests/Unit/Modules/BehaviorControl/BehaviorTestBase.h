@@ -116,7 +116,8 @@ protected:
   }
 
   Settings settings;
-  Global::Scope globalScope{settings, std::string(MCSDA_SOURCE_DIR) + "/Config"};
+  const std::string configDirectory = std::string(MCSDA_SOURCE_DIR) + "/Config";
+  Global::Scope globalScope{settings, configDirectory};
   Blackboard blackboard;
   Blackboard::Scope blackboardScope{blackboard};
   SkillRegistry skills{{}, "skills.cfg"};
