@@ -38,7 +38,8 @@ namespace
     void push(const Match& match, const MatchLogSearch* latest) override
     {
       const MatchLogSearch* shown = latest && SearchOverlay::shows(*latest, match.state().time) ? latest : nullptr;
-      encoder->push(renderer->render(MatchRecorder::frame(match), 1.f / static_cast<float>(match.model().match.behaviorRate), shown));
+      MatchRecorder::fill(match, frame);
+      encoder->push(renderer->render(frame, 1.f / static_cast<float>(match.model().match.behaviorRate), shown));
     }
 
     void finish() override
@@ -48,6 +49,7 @@ namespace
 
   private:
     MatchLogHeader header; // the renderer refers to it
+    MatchLogFrame frame; /**< Refilled for every video frame */
     std::unique_ptr<ReplayRenderer> renderer;
     std::unique_ptr<VideoEncoder> encoder;
   };

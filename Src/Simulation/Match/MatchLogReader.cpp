@@ -145,19 +145,12 @@ bool MatchLogReader::readRecord()
   recordOffset = offset;
   ++recordNumber;
   const std::uint64_t left = size - offset;
-  if(left < MatchLogFormat::recordOverhead)
-    fail(recordOffset, "truncated: " + where() + " needs at least " + std::to_string(MatchLogFormat::recordOverhead) + " bytes, the file ends at " + std::to_string(size));
+  const char* const fileEnd = ", the file ends at ";
+  checkHeadFits(left, fileEnd, size);
   record.resize(MatchLogFormat::recordHeadSize);
   if(std::fread(record.data(), 1, MatchLogFormat::recordHeadSize, file.get()) != MatchLogFormat::recordHeadSize)
     fail(recordOffset, std::string("cannot read (") + std::strerror(errno) + ")");
-  BinaryReader head(record.data(), record.size(), "the record head");
-  recordType = head.u8();
-  const std::uint32_t length = head.u32();
-  if(length > MatchLogFormat::maxPayloadLength)
-    fail(recordOffset, where() + ": a payload length of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(MatchLogFormat::maxPayloadLength) + " (corrupted)");
-  const std::uint64_t recordSize = MatchLogFormat::recordOverhead + length;
-  if(left < recordSize)
-    fail(recordOffset, "truncated: " + where() + " needs " + std::to_string(recordSize) + " bytes, the file ends at " + std::to_string(size));
+  const std::uint64_t recordSize = readHead(record.data(), left, fileEnd, size);
   record.resize(static_cast<std::size_t>(recordSize));
   const std::size_t rest = static_cast<std::size_t>(recordSize) - MatchLogFormat::recordHeadSize;
   if(std::fread(record.data() + MatchLogFormat::recordHeadSize, 1, rest, file.get()) != rest)
@@ -175,22 +168,33 @@ bool MatchLogReader::readRecordFromBlock()
   ++recordNumber;
   blockRecordOffset = blockPosition;
   const std::size_t left = block.size() - blockPosition;
-  const std::string blockEnd = ", the block's content ends at byte " + std::to_string(block.size());
-  if(left < MatchLogFormat::recordOverhead)
-    fail(recordOffset, "truncated: " + where() + " needs at least " + std::to_string(MatchLogFormat::recordOverhead) + " bytes" + blockEnd);
-  BinaryReader head(block.data() + blockPosition, MatchLogFormat::recordHeadSize, "the record head");
-  recordType = head.u8();
-  const std::uint32_t length = head.u32();
-  if(length > MatchLogFormat::maxPayloadLength)
-    fail(recordOffset, where() + ": a payload length of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(MatchLogFormat::maxPayloadLength) + " (corrupted)");
-  const std::size_t recordSize = MatchLogFormat::recordOverhead + length;
-  if(left < recordSize)
-    fail(recordOffset, "truncated: " + where() + " needs " + std::to_string(recordSize) + " bytes" + blockEnd);
+  const char* const blockEnd = ", the block's content ends at byte ";
+  checkHeadFits(left, blockEnd, block.size());
+  const std::size_t recordSize = static_cast<std::size_t>(readHead(block.data() + blockPosition, left, blockEnd, block.size()));
   record.assign(block, blockPosition, recordSize);
   if(!endsWithCrc32(record.data(), record.size()))
     fail(recordOffset, where() + ": checksum mismatch (corrupted)");
   blockPosition += recordSize;
   return true;
+}
+
+void MatchLogReader::checkHeadFits(std::uint64_t left, const char* endsAt, std::uint64_t end) const
+{
+  if(left < MatchLogFormat::recordOverhead)
+    fail(recordOffset, "truncated: " + where() + " needs at least " + std::to_string(MatchLogFormat::recordOverhead) + " bytes" + endsAt + std::to_string(end));
+}
+
+std::uint64_t MatchLogReader::readHead(const char* head, std::uint64_t left, const char* endsAt, std::uint64_t end)
+{
+  BinaryReader in(head, MatchLogFormat::recordHeadSize, "the record head");
+  recordType = in.u8();
+  const std::uint32_t length = in.u32();
+  if(length > MatchLogFormat::maxPayloadLength)
+    fail(recordOffset, where() + ": a payload length of " + std::to_string(length) + " bytes is over the limit of " + std::to_string(MatchLogFormat::maxPayloadLength) + " (corrupted)");
+  const std::uint64_t recordSize = MatchLogFormat::recordOverhead + length;
+  if(left < recordSize)
+    fail(recordOffset, "truncated: " + where() + " needs " + std::to_string(recordSize) + " bytes" + endsAt + std::to_string(end));
+  return recordSize;
 }
 
 void MatchLogReader::unpackBlock()

@@ -74,6 +74,12 @@ private:
   /** Decodes the payload of the current record, one of the log's own, turning payload errors into MatchLogErrors. */
   template<typename... Arguments> void decodeOwn(Arguments&&... arguments);
 
+  /** Fails (truncated) unless left bytes hold a record's head and CRC; endsAt and end name where the data end. */
+  void checkHeadFits(std::uint64_t left, const char* endsAt, std::uint64_t end) const;
+
+  /** Reads the record head at head (its type into recordType) and returns the record's size, failing for a length over the limit or beyond left. */
+  std::uint64_t readHead(const char* head, std::uint64_t left, const char* endsAt, std::uint64_t end);
+
   /** Takes the next record of the current block into record; false once the block is used up. */
   bool readRecordFromBlock();
 

@@ -739,20 +739,25 @@ TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
     continue;
   EXPECT_EQ(skipping.skippedRecords(), 1u);
 
-  // A decoder's error names the file, the record and the byte.
-  try
-  {
-    MatchLogReader::decode(path, annotation, [](const char* data, std::size_t size) {
-      BinaryReader in = MatchLogPayload::reader(data, size, "annotation", "its text");
-      return in.u64() + in.u64();
-    });
+  // A decoder's error names the file, the record and the byte: two u64 do not fit into the 10 bytes.
+  const auto decodeError = [](const std::string& log, const MatchLogRecord& record) {
+    try
+    {
+      MatchLogReader::decode(log, record, [](const char* data, std::size_t size) {
+        BinaryReader in = MatchLogPayload::reader(data, size, "annotation", "its text");
+        return in.u64() + in.u64();
+      });
+    }
+    catch(const MatchLogError& error)
+    {
+      return error;
+    }
     ADD_FAILURE() << "decoded";
-  }
-  catch(const MatchLogError& error)
-  {
-    EXPECT_EQ(error.message(), "record 3 at byte " + std::to_string(annotation.offset) + ": the annotation payload (10 bytes) ends inside its text");
-    EXPECT_EQ(error.offset(), annotation.offset + 5 + 8);
-  }
+    return MatchLogError(log, 0, "decoded");
+  };
+  const MatchLogError error = decodeError(path, annotation);
+  EXPECT_EQ(error.message(), "record 3 at byte " + std::to_string(annotation.offset) + ": the annotation payload (10 bytes) ends inside its text");
+  EXPECT_EQ(error.offset(), annotation.offset + 5 + 8);
 
   // In a compressed block: the same record number, its byte in the block, the block's byte in the file.
   const std::string packed = files.path("packed.log");
@@ -767,19 +772,9 @@ TEST(MatchLogTest, AdditionsAreCarriedAsTheyAre)
   EXPECT_TRUE(inBlock.inBlock);
   EXPECT_EQ(inBlock.number, 3u);
   EXPECT_EQ(inBlock.payload, "annotation");
-  try
-  {
-    MatchLogReader::decode(packed, inBlock, [](const char* data, std::size_t size) {
-      BinaryReader in = MatchLogPayload::reader(data, size, "annotation", "its text");
-      return in.u64() + in.u64();
-    });
-    ADD_FAILURE() << "decoded";
-  }
-  catch(const MatchLogError& error)
-  {
-    EXPECT_EQ(error.message(), "record 3 (byte " + std::to_string(inBlock.blockOffset) + " of the compressed block at byte " + std::to_string(inBlock.offset) + "): the annotation payload (10 bytes) ends inside its text");
-    EXPECT_EQ(error.offset(), inBlock.offset);
-  }
+  const MatchLogError inBlockError = decodeError(packed, inBlock);
+  EXPECT_EQ(inBlockError.message(), "record 3 (byte " + std::to_string(inBlock.blockOffset) + " of the compressed block at byte " + std::to_string(inBlock.offset) + "): the annotation payload (10 bytes) ends inside its text");
+  EXPECT_EQ(inBlockError.offset(), inBlock.offset);
 }
 
 TEST(MatchLogReaderTest, MalformedPayloadsAreNamed)
