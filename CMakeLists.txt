@@ -36,18 +36,18 @@ find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
 add_library(mcsda_opencv INTERFACE)
 target_include_directories(mcsda_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(mcsda_opencv INTERFACE ${OPENCV_ML_LIBRARY} ${OPENCV_CORE_LIBRARY})
-# Rendering (ring 3): OSMesa for the off-screen GL context, OpenCV imgproc (overlays), imgcodecs
-# (PNG textures and stills) and videoio (H.264 through FFmpeg). No highgui, and no libGL or
+# Rendering (ring 3): OSMesa for the off-screen GL context, OpenCV imgproc (overlays) and imgcodecs
+# (PNG textures and stills), FFmpeg's libraries (H.264 MP4 replays with libx264). No highgui, and no libGL or
 # libOpenGL: linked before libOSMesa they turn every GL call into a no-op; all GL functions are
 # loaded through OSMesaGetProcAddress (Src/Rendering/GLFunctions).
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_library(OPENCV_IMGPROC_LIBRARY opencv_imgproc REQUIRED)
 find_library(OPENCV_IMGCODECS_LIBRARY opencv_imgcodecs REQUIRED)
-find_library(OPENCV_VIDEOIO_LIBRARY opencv_videoio REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 add_library(mcsda_rendering_libraries INTERFACE)
 target_include_directories(mcsda_rendering_libraries SYSTEM INTERFACE ${OSMESA_INCLUDE_DIR})
-target_link_libraries(mcsda_rendering_libraries INTERFACE ${OSMESA_LIBRARY} ${OPENCV_VIDEOIO_LIBRARY}
+target_link_libraries(mcsda_rendering_libraries INTERFACE ${OSMESA_LIBRARY} PkgConfig::FFMPEG
   ${OPENCV_IMGCODECS_LIBRARY} ${OPENCV_IMGPROC_LIBRARY} ${OPENCV_CORE_LIBRARY})
 
 # The B-Human 2021 API as seen by every ring: include root Src/, Eigen, and the forced
@@ -97,7 +97,7 @@ add_custom_target(mcsda_include_check ALL
 add_dependencies(mcsda_plugin mcsda_include_check)
 add_dependencies(mcsda_host mcsda_include_check)
 
-# Ring 3: tools. Rendering (OSMesa, OpenCV videoio and imgcodecs: some 250 shared libraries, 0.25 s
+# Ring 3: tools. Rendering (OSMesa, FFmpeg, OpenCV imgcodecs: some 250 shared libraries, 0.25 s
 # and 100 MB to load) is a library of its own: a module, mcsda-rendering.so beside the program,
 # that the program loads only to render (Src/Apps/Commands/RenderingLibrary.h), and linked
 # directly into the rendering tests and the benchmarks.

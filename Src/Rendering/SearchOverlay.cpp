@@ -61,6 +61,53 @@ namespace
       cv::circle(image, ball, ring, yellow, std::max(1, thin), cv::LINE_AA);
   }
 
+  const double panelText = 0.5; /**< The value panel's font scale at 720 rows. */
+
+  /** The panel's rows: the evaluated actions, then the policy's action where it was not evaluated. */
+  std::vector<int> panelRows(const MatchLogSearch& search)
+  {
+    std::vector<int> rows;
+    for(const MatchLogActionValue& action : search.actions)
+      rows.push_back(action.action);
+    if(search.policyAction >= 0 && !find(search, search.policyAction))
+      rows.push_back(search.policyAction);
+    return rows;
+  }
+
+  std::string panelTitle(const MatchLogSearch& search)
+  {
+    char line[96];
+    std::snprintf(line, sizeof(line), "MCSDA search, iteration %d: V(s,a) of K=%zu rollouts", search.iteration, search.actions.front().rollouts.size());
+    return line;
+  }
+
+  /** What a row says right of its bar: the value and whether it is the best and the policy's action. */
+  std::string rowText(const MatchLogSearch& search, int action)
+  {
+    const MatchLogActionValue* evaluated = find(search, action);
+    if(!evaluated)
+      return "not feasible  policy";
+    char line[96];
+    std::snprintf(line, sizeof(line), "%.3f%s%s", evaluated->value, action == search.best ? "  best" : "", action == search.policyAction ? "  policy" : "");
+    return line;
+  }
+
+  /** Where a row's value text starts, from the panel's left edge, at scale 1. */
+  constexpr double barLeft = 140.0, barLength = 130.0, valueLeft = barLeft + 138.0;
+
+  /** The value panel's width at scale 1: 420, or what its widest text needs. */
+  double panelWidth(const MatchLogSearch& search)
+  {
+    const auto width = [](const std::string& text) {
+      int baseline = 0;
+      return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, panelText, 1, &baseline).width;
+    };
+    double widest = 10.0 + width(panelTitle(search));
+    for(const int action : panelRows(search))
+      widest = std::max(widest, (find(search, action) ? valueLeft : barLeft) + width(rowText(search, action)));
+    return std::max(420.0, widest + 12.0);
+  }
+
   /** The panel of V(s, a): a row per action with a bar scaled between the lowest and highest value, the policy's action listed even where it was not evaluated. */
   void drawValues(cv::Mat& image, const cv::Rect& box, const MatchLogSearch& search, double scale)
   {
@@ -72,19 +119,13 @@ namespace
       low = std::min(low, action.value);
       high = std::max(high, action.value);
     }
-    const double text = 0.5 * scale;
+    const double text = panelText * scale;
     const int stroke = px(1.2), row = px(26);
-    char line[96];
-    std::snprintf(line, sizeof(line), "MCSDA search, iteration %d: V(s,a) of K=%zu rollouts", search.iteration, search.actions.front().rollouts.size());
-    cv::putText(image, line, cv::Point(box.x + px(10), box.y + px(22)), cv::FONT_HERSHEY_SIMPLEX, text, white, stroke, cv::LINE_AA);
-    std::vector<int> rows;
-    for(const MatchLogActionValue& action : search.actions)
-      rows.push_back(action.action);
-    if(search.policyAction >= 0 && !find(search, search.policyAction))
-      rows.push_back(search.policyAction);
+    cv::putText(image, panelTitle(search), cv::Point(box.x + px(10), box.y + px(22)), cv::FONT_HERSHEY_SIMPLEX, text, white, stroke, cv::LINE_AA);
+    const std::vector<int> rows = panelRows(search);
     for(std::size_t r = 0; r < rows.size(); ++r)
     {
-      const int action = rows[r], y = box.y + px(34) + row * static_cast<int>(r), barLeft = box.x + px(140);
+      const int action = rows[r], y = box.y + px(34) + row * static_cast<int>(r), bar = box.x + px(barLeft);
       const MatchLogActionValue* evaluated = find(search, action);
       const cv::Scalar colour = SearchOverlay::actionColor(action);
       cv::rectangle(image, cv::Rect(box.x + px(10), y + px(5), px(14), row - px(10)), colour, cv::FILLED);
@@ -92,13 +133,10 @@ namespace
       if(evaluated)
       {
         const float fraction = high > low ? 0.15f + 0.85f * (evaluated->value - low) / (high - low) : 1.f;
-        cv::rectangle(image, cv::Rect(barLeft, y + px(6), std::max(1, static_cast<int>(std::lround(px(130) * fraction))), row - px(12)), colour, cv::FILLED);
-        std::snprintf(line, sizeof(line), "%.3f%s%s", evaluated->value, action == search.best ? "  best" : "", action == search.policyAction ? "  policy" : "");
+        cv::rectangle(image, cv::Rect(bar, y + px(6), std::max(1, static_cast<int>(std::lround(px(barLength) * fraction))), row - px(12)), colour, cv::FILLED);
       }
-      else
-        std::snprintf(line, sizeof(line), "not feasible  policy");
-      cv::putText(image, line, cv::Point(barLeft + (evaluated ? px(138) : 0), y + row - px(8)), cv::FONT_HERSHEY_SIMPLEX, text, action == search.best ? highlight : white, stroke,
-        cv::LINE_AA);
+      cv::putText(image, rowText(search, action), cv::Point(evaluated ? box.x + px(valueLeft) : bar, y + row - px(8)), cv::FONT_HERSHEY_SIMPLEX, text, action == search.best ? highlight : white,
+        stroke, cv::LINE_AA);
     }
   }
 
@@ -201,16 +239,21 @@ void SearchOverlay::draw(cv::Mat& image, const CameraView& camera, const MatchLo
       drawRollout(image, camera, rollout, colour, best ? px(4) : px(2), best ? px(2) : px(1), best ? px(6) : 0);
   }
 
-  // The values panel and the close-up beside it: bottom left, or bottom right where they would hide the learner.
-  const std::size_t rows = search.actions.size() + (search.policyAction >= 0 && !find(search, search.policyAction) ? 1 : 0);
-  const int width = px(420), height = px(34) + px(26) * static_cast<int>(rows), zoom = std::max(height, px(170));
-  const int top = image.rows - px(16) - zoom, total = width + px(8) + zoom;
-  if(top < 0 || px(16) + total > image.cols)
+  // The values panel and the close-up beside it, bottom left, or bottom right where they would hide
+  // the learner; as large as 720 rows make them, smaller where the frame is narrower, none below a
+  // quarter of that size (the text would not be legible).
+  const int rows = static_cast<int>(panelRows(search).size());
+  const double valuesWidth = panelWidth(search), valuesHeight = 34.0 + 26.0 * rows, zoomSize = std::max(valuesHeight, 170.0);
+  const double panelScale = std::min({image.rows / 720.0, image.cols / (16.0 + valuesWidth + 8.0 + zoomSize + 16.0), image.rows / (16.0 + zoomSize + 16.0)});
+  if(panelScale < 0.25)
     return;
-  int left = px(16);
+  const auto pp = [&](double value) { return pixels(value, panelScale); };
+  const int width = pp(valuesWidth), height = pp(34) + pp(26) * rows, zoom = std::max(height, pp(170));
+  const int margin = pp(16), top = image.rows - margin - zoom, total = width + pp(8) + zoom;
+  int left = margin;
   cv::Point learner;
   if(toPixel(camera, search.actions.front().rollouts.front().learner.front(), learner) && cv::Rect(left - px(40), top - px(60), total + px(80), zoom + px(100)).contains(learner))
-    left = image.cols - px(16) - total;
-  drawValues(image, cv::Rect(left, top + zoom - height, width, height), search, scale);
-  drawCloseUp(image, cv::Rect(left + width + px(8), top, zoom, zoom), search, scale);
+    left = image.cols - margin - total;
+  drawValues(image, cv::Rect(left, top + zoom - height, width, height), search, panelScale);
+  drawCloseUp(image, cv::Rect(left + width + pp(8), top, zoom, zoom), search, panelScale);
 }

@@ -35,6 +35,11 @@ namespace SearchOverlay
   /** The paper's name of an action: stand, move_up, move_down, move_left, move_right. */
   const char* actionName(int action);
 
-  /** Draws the rollouts onto the ground under the camera, and the value panel and the close-up at the bottom left. */
+  /**
+   * Draws the rollouts onto the ground under the camera, and the value panel (as wide as its texts
+   * need) and the close-up apart at the bottom left, or right where they would hide the learner:
+   * inside the frame at any size, scaled down where it is narrower than 16:9, left out where that
+   * would make them smaller than a quarter.
+   */
   void draw(cv::Mat& image, const CameraView& camera, const MatchLogSearch& search);
 }

@@ -8,9 +8,12 @@
  * - BM_ReadFrame: the buffer turned into a top-down BGR image.
  * - BM_Overlay/search: the overlay drawn on it, without (0) or with (1) the Monte Carlo search of a
  *   decision (5 actions of 8 rollouts of 4 points, as mcsda train --log records them).
- * - BM_Encode: H.264 encoding alone (rendered frames pushed to the VideoEncoder), "fps".
- * - BM_ReplayEndToEnd/samples: render + overlay + H.264 encoding (VideoEncoder on its own thread),
- *   frames per second as the counter "fps".
+ * - BM_Encode/preset: H.264 encoding alone (rendered frames pushed to the VideoEncoder) with x264's
+ *   preset number N of VideoEncoding::presets (0 ultrafast, 2 veryfast, the default, 5 medium),
+ *   "fps" and the file's "bytesPerFrame".
+ * - BM_ReplayEndToEnd/samples/preset: render + overlay + H.264 encoding (VideoEncoder on its own
+ *   thread) with x264's preset number N (2 veryfast, the default; 5 medium, what OpenCV's writer
+ *   ran before), frames per second as the counter "fps".
  * - BM_ReplayBHumanScene: end to end for another scene file given by MCSDA_RENDER_SCENE (e.g.
  *   B-Human's full NAO model scene, loaded unchanged); skipped without it.
  */
@@ -134,24 +137,28 @@ namespace
       images.push_back(renderer.render(r.frames[f % r.frames.size()], 1.f / 30.f).clone());
     const TemporaryFolder folder;
     const std::string path = folder.path("mcsda-encode-benchmark.mp4");
-    VideoEncoder encoder(path, 30.0, options.width, options.height);
+    VideoEncoding encoding;
+    encoding.preset = VideoEncoding::presets[static_cast<std::size_t>(state.range(0))];
+    state.SetLabel(encoding.preset);
+    VideoEncoder encoder(path, 30.0, options.width, options.height, encoding);
     std::size_t f = 0;
     for(auto _ : state)
       encoder.push(images[f++ % images.size()]);
     encoder.finish();
-    std::filesystem::remove(path);
     state.counters["fps"] = benchmark::Counter(static_cast<double>(f), benchmark::Counter::kIsRate);
+    state.counters["bytesPerFrame"] = static_cast<double>(std::filesystem::file_size(path)) / static_cast<double>(f);
+    std::filesystem::remove(path);
   }
-  BENCHMARK(BM_Encode)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(300);
+  BENCHMARK(BM_Encode)->ArgName("preset")->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(300);
 
-  void endToEnd(benchmark::State& state, const SceneModel& sceneModel, const Recorded& r, int samples)
+  void endToEnd(benchmark::State& state, const SceneModel& sceneModel, const Recorded& r, int samples, const VideoEncoding& encoding = {})
   {
     ReplayRenderer::Options options;
     options.samples = samples;
     ReplayRenderer renderer(sceneModel, r.model.field, r.header, options);
     const TemporaryFolder folder;
     const std::string path = folder.path("mcsda-render-benchmark.mp4");
-    VideoEncoder encoder(path, 30.0, options.width, options.height);
+    VideoEncoder encoder(path, 30.0, options.width, options.height, encoding);
     std::size_t f = 0;
     for(auto _ : state)
       encoder.push(renderer.render(r.frames[f++ % r.frames.size()], 1.f / 30.f));
@@ -163,9 +170,12 @@ namespace
 
   void BM_ReplayEndToEnd(benchmark::State& state)
   {
-    endToEnd(state, recorded().sceneModel, recorded(), static_cast<int>(state.range(0)));
+    VideoEncoding encoding;
+    encoding.preset = VideoEncoding::presets[static_cast<std::size_t>(state.range(1))];
+    state.SetLabel(encoding.preset);
+    endToEnd(state, recorded().sceneModel, recorded(), static_cast<int>(state.range(0)), encoding);
   }
-  BENCHMARK(BM_ReplayEndToEnd)->ArgName("samples")->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(300);
+  BENCHMARK(BM_ReplayEndToEnd)->ArgNames({"samples", "preset"})->Args({1, 2})->Args({4, 2})->Args({1, 5})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(300);
 
   void BM_ReplayBHumanScene(benchmark::State& state)
   {

@@ -54,7 +54,7 @@ wait "$pid" || status=$?
 [ "$status" = 130 ] || fail "Ctrl-C gave exit code $status: $(cat stopped.err)"
 grep -q "interrupted at .* s of match time; nothing written" stopped.err || fail "$(cat stopped.err)"
 ls | grep -q stopped.log && fail "an interrupted match left its log"
-# Only the commands that render load the rendering module (OSMesa, OpenCV videoio and imgcodecs:
+# Only the commands that render load the rendering module (OSMesa, FFmpeg, OpenCV imgcodecs:
 # some 250 shared libraries); the others start without them.
 LD_DEBUG=files "$MCSDA" match --duration=2 --seed=3 --config="$CONFIG" --log libraries.log > /dev/null 2> libraries.txt
 grep -q "libopencv_core" libraries.txt || fail "LD_DEBUG=files lists no libraries: $(head -c 300 libraries.txt)"

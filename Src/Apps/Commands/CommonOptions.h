@@ -16,6 +16,7 @@
 #include <vector>
 
 struct MatchSetup;
+struct VideoEncoding;
 
 namespace CommonOptions
 {
@@ -79,4 +80,7 @@ namespace CommonOptions
 
   /** --camera C and --size WxH of rendered pictures. */
   void addPicture(CLI::App& app, std::string& camera, int& width, int& height);
+
+  /** --preset P, --tune T, --crf Q and --no-faststart: how a video is encoded (Rendering/VideoEncoding.h); returns the options. */
+  std::vector<CLI::Option*> addEncoding(CLI::App& app, VideoEncoding& encoding);
 }

@@ -49,6 +49,7 @@ namespace
     std::string config, log, json, video;
     std::string camera = "broadcast";
     int width = 1280, height = 720;
+    VideoEncoding encoding;
     bool search = false, quiet = false, heldOut = false;
     int matches = 1, threads = 2;
   };
@@ -119,7 +120,7 @@ namespace
       if(!options.log.empty())
         recorder = std::make_unique<MatchRecorder>(options.log, match, commandLine);
       if(!options.video.empty())
-        video = RenderingLibrary::entries().createMatchVideo({options.video, options.setup.scene, options.camera, options.width, options.height}, match);
+        video = RenderingLibrary::entries().createMatchVideo({options.video, options.setup.scene, options.camera, options.width, options.height, options.encoding}, match);
       if(options.search)
       {
         const std::string file = options.setup.configDirectory + "/Learning/mcsda.cfg";
@@ -315,6 +316,8 @@ namespace
     CLI::Option* video = app.add_option("--video", options->video, "render the match while it is played into an H.264 MP4 replay (as mcsda render does, one video frame per behaviour frame)")
                            ->type_name("FILE");
     CommonOptions::addPicture(app, options->camera, options->width, options->height);
+    for(CLI::Option* encoding : CommonOptions::addEncoding(app, options->encoding))
+      encoding->needs(video);
     CLI::Option* search = app.add_flag("--search", options->search,
       "evaluate every decision of an MCSDA defender as the trainer does (each feasible action by K rollouts of H steps, CONFIG/Learning/mcsda.cfg) "
       "and put the searches into the log and the video; the match stays the same");

@@ -1,7 +1,7 @@
 /**
  * @file Apps/Commands/RenderingLibrary.h
  *
- * The off-screen rendering (OSMesa, OpenCV videoio and imgcodecs: some 250 shared libraries that
+ * The off-screen rendering (OSMesa, FFmpeg, OpenCV imgcodecs: some 250 shared libraries that
  * take about 0.25 s and 100 MB to load) is a shared module of its own, mcsda-rendering.so beside
  * the program, loaded only by the commands that render (render, match --video): every other
  * command starts without it. A binary that links the rendering ring in (the rendering tests, the
@@ -11,6 +11,7 @@
 #pragma once
 
 #include "CommandLine.h"
+#include "Rendering/VideoEncoding.h"
 #include <memory>
 #include <string>
 
@@ -39,6 +40,7 @@ namespace RenderingLibrary
     std::string camera;
     int width = 0;
     int height = 0;
+    VideoEncoding encoding;
   };
 
   /** What the rendering ring provides. */

@@ -31,7 +31,7 @@ namespace
       picture.height = settings.height;
       header = MatchRecorder::header(match, "mcsda match --video");
       renderer = std::make_unique<ReplayRenderer>(scene, match.model().field, header, picture);
-      encoder = std::make_unique<VideoEncoder>(settings.file, match.model().match.behaviorRate, picture.width, picture.height);
+      encoder = std::make_unique<VideoEncoder>(settings.file, match.model().match.behaviorRate, picture.width, picture.height, settings.encoding);
       encoder->push(renderer->render(MatchRecorder::frame(match), 0.f)); // the state before the first step, as the log's first frame
     }
 

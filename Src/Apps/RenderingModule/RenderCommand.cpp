@@ -45,6 +45,7 @@ namespace
   {
     std::string log, out, scene, config;
     ReplayRenderer::Options picture;
+    VideoEncoding encoding;
     double fps = 30.0, from = -1.0, to = -1.0, png = -1.0, speed = 1.0;
     bool quiet = false, searchesOnly = false;
   };
@@ -108,7 +109,7 @@ namespace
       throw std::runtime_error("the time span to render is empty (--from after --to or after the end of the log or its searches)");
     const double step = 1000.0 / options.fps * options.speed; // match ms per video frame
     const int frames = static_cast<int>(std::floor((end - start) / 1000.0 * options.fps / options.speed + 1e-9)) + 1;
-    VideoEncoder encoder(options.out, options.fps, options.picture.width, options.picture.height);
+    VideoEncoder encoder(options.out, options.fps, options.picture.width, options.picture.height, options.encoding);
     const Interruption interruption;
     Progress progress(options.quiet);
     const auto began = std::chrono::steady_clock::now();
@@ -198,6 +199,7 @@ namespace
     CLI::Option* samples = app.add_option("--samples", options->picture.samples, "multisampling (default 1 for videos: 60 frames/s at 1280x720 on 2 cores; 4 for --png; 4 smooths edges at 2.5 times the rendering time)")
                              ->check(CommonOptions::range(1, 16))
                              ->type_name("N");
+    CommonOptions::addEncoding(app, options->encoding);
     app.add_flag_callback(
       "--no-overlay", [options] { options->picture.overlay = false; }, "the rendered scene only");
     app.add_option("--scene", options->scene, "the scene (default: the log's, looked for below the log's folders, ./ and the source tree)")->type_name("FILE");

@@ -113,3 +113,77 @@ TEST(SearchOverlayTest, TheLatestSearchIsShownForTheHoldTime)
   EXPECT_EQ(SearchOverlay::at(searches, 6000.0), &searches[2]);
   EXPECT_EQ(SearchOverlay::at({}, 6000.0), nullptr);
 }
+
+TEST(SearchOverlayTest, ThePanelAndTheCloseUpFitEveryFrameApart)
+{
+  // Five actions and the policy's infeasible one: six rows; the longest texts (a 3-digit
+  // iteration, K=16, a value of five digits marked best and policy).
+  MatchLogSearch wide = search(1500.f, 1000.f);
+  wide.iteration = 500;
+  wide.policyAction = DefenderAction::moveLeft;
+  wide.best = DefenderAction::moveLeft;
+  wide.actions[2].value = 12.345f;
+  for(MatchLogActionValue& action : wide.actions)
+    action.rollouts.resize(16, action.rollouts.front());
+  MatchLogActionValue down = wide.actions[1];
+  down.action = DefenderAction::moveDown;
+  wide.actions.push_back(down);
+  MatchLogSearch withInfeasible = wide;
+  withInfeasible.policyAction = DefenderAction::moveRight;
+  for(const MatchLogSearch& shown : {wide, withInfeasible})
+    for(const cv::Size size : {cv::Size(1280, 720), cv::Size(1920, 1080), cv::Size(640, 480), cv::Size(480, 640), cv::Size(320, 180)})
+    {
+      const CameraView camera = CameraView::topDown(5.2f, 3.7f, size.width, size.height);
+      cv::Mat image(size, CV_8UC3, cv::Scalar(grass[0], grass[1], grass[2]));
+      SearchOverlay::draw(image, camera, shown);
+      const auto darkened = [&](int x, int y) { return image.at<cv::Vec3b>(y, x)[1] < grass[1] / 2; };
+      // Nothing shaded on the frame's edges: neither box is cut off.
+      for(int x = 0; x < size.width; ++x)
+        ASSERT_FALSE(darkened(x, size.height - 1) || darkened(x, 0)) << size << ": at x " << x;
+      for(int y = 0; y < size.height; ++y)
+        ASSERT_FALSE(darkened(0, y) || darkened(size.width - 1, y)) << size << ": at y " << y;
+      // Along a line through both boxes near the bottom: two shaded runs with grass between them.
+      const auto overlaid = [&](int x, int y) { return darkened(x, y) || image.at<cv::Vec3b>(y, x) != grass; };
+      const auto shadedRow = [&](int row) {
+        for(int x = 0; x < size.width; ++x)
+          if(darkened(x, row))
+            return true;
+        return false;
+      };
+      int y = size.height - 1;
+      while(y > 0 && !shadedRow(y))
+        --y;
+      y -= 3; // the lowest shaded row, a little inside
+      std::vector<std::pair<int, int>> runs;
+      for(int x = 0; x < size.width; ++x)
+        if(overlaid(x, y))
+        {
+          if(runs.empty() || runs.back().second < x - 1)
+            runs.emplace_back(x, x);
+          runs.back().second = x;
+        }
+      ASSERT_EQ(runs.size(), 2u) << size << ": the panel and the close-up, apart";
+      int top = y;
+      while(top > 0 && darkened(runs[0].first + 1, top - 1))
+        --top;
+      // No text of the panel spills over into the gap or the close-up.
+      for(int row = top; row <= y; ++row)
+        for(int x = runs[0].second + 1; x < runs[1].first; ++x)
+          ASSERT_EQ(image.at<cv::Vec3b>(row, x), grass) << size << ": between the panel and the close-up at (" << x << ", " << row << ")";
+      // Every row's swatch shows inside the panel (the left run).
+      const cv::Mat panel = image(cv::Rect(runs[0].first, top, runs[0].second - runs[0].first + 1, y - top + 1));
+      const std::vector<int> rows = {DefenderAction::stand, DefenderAction::moveUp, DefenderAction::moveLeft, DefenderAction::moveDown};
+      for(const int action : rows)
+      {
+        cv::Mat same;
+        cv::inRange(panel, SearchOverlay::actionColor(action), SearchOverlay::actionColor(action), same);
+        EXPECT_GT(cv::countNonZero(same), 8) << size << ": the row of " << SearchOverlay::actionName(action);
+      }
+      if(shown.policyAction == DefenderAction::moveRight)
+      {
+        cv::Mat same;
+        cv::inRange(panel, SearchOverlay::actionColor(DefenderAction::moveRight), SearchOverlay::actionColor(DefenderAction::moveRight), same);
+        EXPECT_GT(cv::countNonZero(same), 8) << size << ": the policy's infeasible row";
+      }
+    }
+}
