@@ -3,6 +3,7 @@
  */
 
 #include "SceneRenderer.h"
+#include "GLProgram.h"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
@@ -150,22 +151,8 @@ SceneRenderer::SceneRenderer(OffscreenContext& context, const RenderScene& scene
     const std::string defines = std::string("#version 330 core\n") + (variant & specularVariant ? "#define SPECULAR\n" : "") + (variant & textureVariant ? "#define TEXTURE\n" : "");
     const std::string vertexCode = std::string("#version 330 core\n") + vertexShader;
     const std::string code = defines + fragmentCode;
-    const unsigned vertex = compile(GL_VERTEX_SHADER, vertexCode.c_str()), fragment = compile(GL_FRAGMENT_SHADER, code.c_str());
     Program& program = programs[variant];
-    program.id = gl.glCreateProgram();
-    gl.glAttachShader(program.id, vertex);
-    gl.glAttachShader(program.id, fragment);
-    gl.glLinkProgram(program.id);
-    gl.glDeleteShader(vertex);
-    gl.glDeleteShader(fragment);
-    GLint linked = 0;
-    gl.glGetProgramiv(program.id, GL_LINK_STATUS, &linked);
-    if(!linked)
-    {
-      char log[2048] = {0};
-      gl.glGetProgramInfoLog(program.id, sizeof(log), nullptr, log);
-      throw std::runtime_error(std::string("the scene shader does not link: ") + log);
-    }
+    program.id = GLProgram::link(gl, vertexCode, code, "the scene shader");
     const auto location = [&](const char* name) { return gl.glGetUniformLocation(program.id, name); };
     program.viewProjection = location("viewProjection");
     program.eye = location("eye");
@@ -242,23 +229,6 @@ SceneRenderer::~SceneRenderer()
   gl.glDeleteVertexArrays(static_cast<GLsizei>(vertexArrays.size()), vertexArrays.data());
   for(const Program& program : programs)
     gl.glDeleteProgram(program.id);
-}
-
-unsigned SceneRenderer::compile(unsigned kind, const char* source)
-{
-  const unsigned shader = gl.glCreateShader(kind);
-  gl.glShaderSource(shader, 1, &source, nullptr);
-  gl.glCompileShader(shader);
-  GLint compiled = 0;
-  gl.glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
-  if(!compiled)
-  {
-    char log[2048] = {0};
-    gl.glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
-    gl.glDeleteShader(shader);
-    throw std::runtime_error(std::string(kind == GL_VERTEX_SHADER ? "the vertex" : "the fragment") + " shader does not compile: " + log);
-  }
-  return shader;
 }
 
 void SceneRenderer::draw(const CameraView& camera, const ScenePoses& poses)

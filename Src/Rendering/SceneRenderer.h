@@ -37,8 +37,6 @@ public:
   void draw(const CameraView& camera, const ScenePoses& poses);
 
 private:
-  unsigned compile(unsigned kind, const char* source);
-
   /** A shader variant (with specular highlights, with a texture) and its uniforms' locations. */
   struct Program
   {
