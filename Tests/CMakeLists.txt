@@ -125,6 +125,9 @@ add_test(NAME App.CollectRejectsUnknownScenario COMMAND mcsda collect --opponent
 set_tests_properties(App.CollectRejectsUnknownScenario PROPERTIES PASS_REGULAR_EXPRESSION "no scenario 'NoSuchStyle' in .*/Scenarios \\(there are: DeepDefense, Default, DirectAttack, HighPress, MCSDA, PassingAttack\\)")
 # The program's exit codes and usage errors, as a shell sees them (Docs/CommandLine.md).
 mcsda_script_test(App.CommandLineExitCodesAndUsageErrors commandLine.sh CommandLine "command line: all checks passed")
+# A steady-state frame allocates nothing (Docs/Benchmarks.md, "heap allocations").
+add_test(NAME Match.SteadyStateFramesDoNotAllocate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Scripts/steadyStateAllocations.sh $<TARGET_FILE:mcsda_benchmarks>)
+set_tests_properties(Match.SteadyStateFramesDoNotAllocate PROPERTIES PASS_REGULAR_EXPRESSION "steady-state allocations: [0-9.]+ per behaviour frame")
 
 # ---------------------------------------------------------------------------------------------
 # Make/install-plugin (Docs/Integration.md) on small fake B-Human 2021-style trees written by the

@@ -52,7 +52,7 @@ void Match::init(SimModel model)
   communication = std::make_unique<SimulatedTeamCommunication>(simModel, streamSeed(matchSetup.seed, RandomStream::teamCommunication));
   for(int i = 0; i < world.robotCount; ++i)
     robots.push_back(std::make_unique<SimulatedRobot>(simModel, i, matchSetup.configDirectory, matchSetup.scenarios[simModel.robots[i].team], memberSeed(matchSetup.seed, RandomStream::robotPerception, static_cast<std::uint64_t>(i))));
-  ballHistory.emplace_back(world.time, world.ball);
+  ballHistory.pushBack() = {world.time, world.ball};
 }
 
 void Match::reseed(SimRandom& random)
@@ -67,9 +67,9 @@ const SimBallState& Match::delayedBall() const
 {
   const SimModel& simModel = *sharedModel;
   const unsigned latency = static_cast<unsigned>(std::max(0, simModel.perception.ballLatency));
-  for(auto entry = ballHistory.rbegin(); entry != ballHistory.rend(); ++entry)
-    if(entry->first + latency <= world.time)
-      return entry->second;
+  for(std::size_t i = ballHistory.size(); i-- > 0;)
+    if(ballHistory[i].first + latency <= world.time)
+      return ballHistory[i].second;
   return ballHistory.front().second;
 }
 
@@ -101,10 +101,10 @@ bool Match::step()
   stats.addStep(simModel, world);
   if(profiling)
     timing.world += std::chrono::duration<double>(std::chrono::steady_clock::now() - worldStart).count();
-  ballHistory.emplace_back(world.time, world.ball);
+  ballHistory.pushBack() = {world.time, world.ball};
   const unsigned keep = static_cast<unsigned>(std::max(0, simModel.perception.ballLatency)) + 2u * static_cast<unsigned>(simModel.match.stepDuration);
   while(ballHistory.size() > 2 && ballHistory.front().first + keep < world.time)
-    ballHistory.pop_front();
+    ballHistory.popFront();
   return !world.game.over;
 }
 

@@ -12,11 +12,11 @@
 #include "MatchStatistics.h"
 #include "Simulation/Robots/SimulatedRobot.h"
 #include "Simulation/Robots/SimulatedTeamCommunication.h"
+#include "Simulation/World/ReusingQueue.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/WorldState.h"
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -104,7 +104,7 @@ private:
   std::unique_ptr<SimulatedTeamCommunication> communication;
   std::vector<std::unique_ptr<SimulatedRobot>> robots;
   MatchStatistics stats;
-  std::deque<std::pair<unsigned, SimBallState>> ballHistory;
+  ReusingQueue<std::pair<unsigned, SimBallState>> ballHistory; /**< (time, ball) of the last steps, oldest first */
   std::vector<SimEvent> stepEvents;
   unsigned frameCount = 0;
   bool thought = false;

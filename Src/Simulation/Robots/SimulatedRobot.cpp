@@ -89,7 +89,7 @@ void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBa
   self.headPanTarget = MotionRequestTranslator::headPan(model, *theHeadMotionRequest);
   self.speedFactor = std::max(0.f, 1.f + state.random.normal(model.robot.walk.speedNoise));
   if(communication.isDue(state.time, index))
-    communication.send(state.time, index, message(state.time));
+    fillMessage(state.time, communication.post(state.time, index));
   if(profile)
   {
     profile->inputs += std::chrono::duration<double>(inputsDone - start).count();
@@ -98,9 +98,8 @@ void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBa
   }
 }
 
-Teammate SimulatedRobot::message(unsigned now) const
+void SimulatedRobot::fillMessage(unsigned now, Teammate& teammate) const
 {
-  Teammate teammate;
   teammate.number = theRobotInfo->number;
   teammate.isGoalkeeper = theRobotInfo->number == 1;
   teammate.isPenalized = theRobotInfo->penalty != PENALTY_NONE;
@@ -109,6 +108,10 @@ Teammate SimulatedRobot::message(unsigned now) const
   teammate.timeWhenLastUpright = now;
   teammate.timeOfLastGroundContact = now;
   teammate.timeWhenLastPacketSent = now;
+  teammate.timeWhenLastPacketReceived = 0;
+  teammate.timeWhenStatusChanged = 0;
+  teammate.sequenceNumber = 0;
+  teammate.returnSequenceNumber = 0;
   teammate.status = teammate.isPenalized ? Teammate::PENALIZED : teammate.isUpright ? Teammate::PLAYING
                                                                                     : Teammate::FALLEN;
   teammate.theRobotPose = *theRobotPose;
@@ -117,7 +120,6 @@ Teammate SimulatedRobot::message(unsigned now) const
   teammate.theObstacleModel = *theObstacleModel;
   teammate.theBehaviorStatus = *theBehaviorStatus;
   teammate.theTeamBehaviorStatus = *theTeamBehaviorStatus;
-  return teammate;
 }
 
 void SimulatedRobot::updateTeamBall(unsigned now)

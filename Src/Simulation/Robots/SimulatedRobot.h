@@ -66,7 +66,8 @@ private:
   /** Looks up the representations the simulator writes and reads in the robot's blackboard. */
   void bindRepresentations();
   void updateTeamBall(unsigned now);
-  Teammate message(unsigned now) const;
+  /** Fills in every field of the team message this robot sends now. */
+  void fillMessage(unsigned now, Teammate& teammate) const;
 
   int index;
   Timings* profile = nullptr;

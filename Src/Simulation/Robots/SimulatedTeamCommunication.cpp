@@ -13,11 +13,14 @@ SimulatedTeamCommunication::SimulatedTeamCommunication(const SimModel& model, st
     nextSend[i] = static_cast<unsigned>(i * 37 % std::max(1, model.perception.teamMessageInterval));
 }
 
-void SimulatedTeamCommunication::send(unsigned now, int robot, const Teammate& message)
+Teammate& SimulatedTeamCommunication::post(unsigned now, int robot)
 {
   nextSend[robot] = now + static_cast<unsigned>(std::max(1, model.perception.teamMessageInterval));
+  Message& message = inTransit.pushBack();
   const bool oracle = model.perception.oracle;
-  inTransit.push_back({now + (oracle ? 0u : static_cast<unsigned>(std::max(0, model.perception.teamMessageDelay))), robot, message});
+  message.arrival = now + (oracle ? 0u : static_cast<unsigned>(std::max(0, model.perception.teamMessageDelay)));
+  message.sender = robot;
+  return message.content;
 }
 
 void SimulatedTeamCommunication::deliver(unsigned now)
@@ -38,7 +41,7 @@ void SimulatedTeamCommunication::deliver(unsigned now)
       changed[receiver] = true;
       ++received[receiver];
     }
-    inTransit.pop_front();
+    inTransit.popFront();
   }
 }
 
@@ -47,14 +50,20 @@ bool SimulatedTeamCommunication::receive(int robot, TeamData& teamData)
   if(!changed[robot])
     return false;
   changed[robot] = false;
-  teamData.teammates.clear();
+  // Assigned over the entries there (their obstacle lists keep their capacity), appended past them.
+  std::size_t teammates = 0;
   teamData.numberOfActiveTeammates = 0;
   for(std::size_t sender = 0; sender < model.robots.size(); ++sender)
     if(has[robot][sender])
     {
-      teamData.teammates.push_back(store[robot][sender]);
+      if(teammates < teamData.teammates.size())
+        teamData.teammates[teammates] = store[robot][sender];
+      else
+        teamData.teammates.push_back(store[robot][sender]);
+      ++teammates;
       teamData.numberOfActiveTeammates += store[robot][sender].isPenalized ? 0 : 1;
     }
+  teamData.teammates.resize(teammates);
   teamData.receivedMessages = received[robot];
   return true;
 }

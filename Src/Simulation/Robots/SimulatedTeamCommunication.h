@@ -5,14 +5,16 @@
  * teamMessageInterval ms; a message reaches each teammate after teamMessageDelay ms unless it
  * is dropped (teamMessageDropRate, drawn per receiver). A robot's TeamData holds the latest
  * message of each teammate. Its own random generator keeps the world's sequence untouched.
+ * Messages in transit are assigned in place into reused slots (ReusingQueue), and a TeamData's
+ * entries are assigned over: a steady-state frame allocates nothing here.
  */
 
 #pragma once
 
 #include "Representations/Communication/TeamData.h"
 #include "Simulation/World/SimModel.h"
+#include "Simulation/World/ReusingQueue.h"
 #include "Simulation/World/SimRandom.h"
-#include <deque>
 #include <vector>
 
 class SimulatedTeamCommunication
@@ -26,8 +28,8 @@ public:
   /** Whether a robot's next message is due. */
   bool isDue(unsigned now, int robot) const { return now >= nextSend[robot]; }
 
-  /** Sends a robot's message (the receivers get it after the delay). */
-  void send(unsigned now, int robot, const Teammate& message);
+  /** Sends a robot's message (the receivers get it after the delay): returns it to be filled in, valid until the next post() or deliver(). */
+  Teammate& post(unsigned now, int robot);
 
   /** Delivers the messages that have arrived by now. */
   void deliver(unsigned now);
@@ -49,7 +51,7 @@ private:
   const SimModel& model;
   SimRandom random;
   std::vector<unsigned> nextSend;
-  std::deque<Message> inTransit;
+  ReusingQueue<Message> inTransit;
   std::vector<std::vector<Teammate>> store; /**< [receiver][sender] */
   std::vector<std::vector<bool>> has;
   std::vector<bool> changed;

@@ -144,14 +144,28 @@ void BehaviorControl::beforeUpdates()
 
 void BehaviorControl::update(ActivationGraph& graph)
 {
-  // The cards played in this frame (beforeUpdates() ran just before).
-  graph.graph.clear();
-  for(const CardActivation& activation : cardRegistry->activations)
+  // The cards played in this frame (beforeUpdates() ran just before), written over the last
+  // frame's nodes so that their strings keep their memory; a node that shows the same card and
+  // state as in the last frame (the same static names) is left as it is.
+  const std::vector<CardActivation>& activations = cardRegistry->activations;
+  if(graph.graph.size() != graphWritten.size())
+    graphWritten.clear(); // the graph was changed from outside: write every node
+  graph.graph.resize(activations.size());
+  graphWritten.resize(activations.size(), CardActivation{nullptr, 0, nullptr});
+  for(std::size_t i = 0; i < activations.size(); ++i)
   {
-    ActivationGraph::Node node;
-    node.option = activation.card;
+    const CardActivation& activation = activations[i];
+    CardActivation& written = graphWritten[i];
+    ActivationGraph::Node& node = graph.graph[i];
+    if(written.card != activation.card || written.state != activation.state || !written.card)
+    {
+      node.option = activation.card;
+      node.state = activation.state ? activation.state : "";
+      node.optionTime = 0;
+      node.stateTime = 0;
+      node.parameters.clear();
+      written = activation;
+    }
     node.depth = activation.depth;
-    node.state = activation.state ? activation.state : "";
-    graph.graph.push_back(node);
   }
 }

@@ -65,6 +65,7 @@ private:
   std::unique_ptr<SkillRegistry> skillRegistry;
   std::unique_ptr<CardRegistry> cardRegistry;
   CardBase* theRootCard = nullptr;
+  std::vector<CardActivation> graphWritten; /**< What the activation graph's nodes were last written from (names by pointer). */
   ArmMotionRequest& theArmMotionRequest;
   MotionRequest& theMotionRequest;
   Skills::ActivitySkill* theActivitySkill = nullptr; /**< For penalised robots. */

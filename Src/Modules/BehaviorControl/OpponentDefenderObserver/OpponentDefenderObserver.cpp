@@ -133,9 +133,8 @@ float OpponentDefenderObserver::distanceToSegment(const Vector2f& point, const V
 
 bool OpponentDefenderObserver::nearTeammate(const Vector2f& onField) const
 {
-  for(const Teammate& teammate : theTeamData.teammates)
-    if(!teammate.isPenalized && static_cast<int>(theFrameInfo.time - teammate.timeWhenLastPacketReceived) <= teammateTimeout &&
-      (teammate.getEstimatedPosition(theFrameInfo.time) - onField).norm() < teammateDistance)
+  for(const Vector2f& teammate : teammatesNow)
+    if((teammate - onField).norm() < teammateDistance)
       return true;
   return false;
 }
@@ -146,6 +145,10 @@ int OpponentDefenderObserver::identify() const
   const Vector2f goal(theFieldDimensions.xPosOpponentGroundLine, 0.f);
   std::vector<Candidate>& candidates = identifyCandidates;
   candidates.clear();
+  teammatesNow.clear(); // where the teammates that count are, once for all obstacles
+  for(const Teammate& teammate : theTeamData.teammates)
+    if(!teammate.isPenalized && static_cast<int>(theFrameInfo.time - teammate.timeWhenLastPacketReceived) <= teammateTimeout)
+      teammatesNow.push_back(teammate.getEstimatedPosition(theFrameInfo.time));
   for(std::size_t i = 0; i < theObstacleModel.obstacles.size(); ++i)
   {
     const Obstacle& obstacle = theObstacleModel.obstacles[i];

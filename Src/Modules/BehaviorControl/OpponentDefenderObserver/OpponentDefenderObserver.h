@@ -164,7 +164,7 @@ private:
   /** Follows the track to this frame's obstacles; returns whether it was observed. */
   bool track();
 
-  /** Whether a teammate's message places it near this field position. */
+  /** Whether a teammate's message places it near this field position (teammatesNow holds where they are). */
   bool nearTeammate(const Vector2f& onField) const;
 
   /** The demonstration of a period whose fit window has ended, if it is certain enough. */
@@ -196,6 +196,7 @@ private:
   };
   // Scratch of identify() and track(), kept between frames so that a frame allocates nothing.
   mutable std::vector<Candidate> identifyCandidates;
+  mutable std::vector<Vector2f> teammatesNow; /**< Where the teammates that count are by their messages, filled by identify(). */
   std::vector<int> trackCandidates;
   std::vector<Vector2f> trackInOdometry;
   std::vector<char> trackTaken;
