@@ -25,16 +25,18 @@ public:
   void update(const SimModel& model, const WorldState& state, GameInfo& gameInfo, OwnTeamInfo& ownTeamInfo, OpponentTeamInfo& opponentTeamInfo,
     RobotInfo& robotInfo, ExtendedGameInfo& extendedGameInfo, FrameInfo& frameInfo, MotionInfo& motionInfo);
 
-  /** A team's GameController data (both teams' robots, by player number). */
-  static void fillTeam(const SimModel& model, const WorldState& state, int team, RoboCup::TeamInfo& teamInfo);
-
   /** The GameController's team number of a team index. */
   static int teamNumber(const SimModel& model, int team) { return team == 0 ? model.match.firstTeamNumber : model.match.secondTeamNumber; }
 
 private:
+  /** A team's GameController data (both teams' robots, by player number). */
+  void fillTeam(const SimModel& model, const WorldState& state, int team, RoboCup::TeamInfo& teamInfo);
+
   void updateExtended(const WorldState& state, const GameInfo& gameInfo, const RobotInfo& robotInfo, ExtendedGameInfo& info);
 
   int robot;
+  int colors[2] = {-1, -1}; /**< Each team's GameController colour, once looked up by name. */
+  int colorsForRobots = -1; /**< The robot count they were looked up for. */
   bool penalizedLastFrame = false;
   bool everPenalized = false;
   unsigned timeWhenLastPenaltyEnded = 0;

@@ -42,10 +42,9 @@ bool SimulatedPerception::canSee(const SimModel& model, const WorldState& state,
   return true;
 }
 
-float SimulatedPerception::correlated(float error, float sigma, float dt)
+float SimulatedPerception::correlated(float error, float sigma)
 {
-  const float a = std::exp(-dt / std::max(1e-3f, modelTimeConstant));
-  return a * error + std::sqrt(std::max(0.f, 1.f - a * a)) * random.normal(sigma);
+  return noiseDecay * error + noiseInnovation * random.normal(sigma);
 }
 
 void SimulatedPerception::update(const SimModel& model, const WorldState& state, const SimBallState& delayedBall, RobotPose& robotPose, BallModel& ballModel, ObstacleModel& obstacleModel)
@@ -55,11 +54,13 @@ void SimulatedPerception::update(const SimModel& model, const WorldState& state,
   modelTimeConstant = model.perception.noiseTimeConstant;
   frameSeconds = lastUpdate == 0 ? 10.f : static_cast<float>(state.time - lastUpdate) / 1000.f; // the first frame draws from the stationary distribution
   lastUpdate = std::max(1u, state.time);
+  noiseDecay = std::exp(-frameSeconds / std::max(1e-3f, modelTimeConstant));
+  noiseInnovation = std::sqrt(std::max(0.f, 1.f - noiseDecay * noiseDecay));
   if(!oracle)
   {
-    poseError.x() = correlated(poseError.x(), model.perception.poseNoise, frameSeconds);
-    poseError.y() = correlated(poseError.y(), model.perception.poseNoise, frameSeconds);
-    rotationError = correlated(rotationError, model.perception.rotationNoise, frameSeconds);
+    poseError.x() = correlated(poseError.x(), model.perception.poseNoise);
+    poseError.y() = correlated(poseError.y(), model.perception.poseNoise);
+    rotationError = correlated(rotationError, model.perception.rotationNoise);
   }
   const Pose2f own = SimModel::teamToWorld(model.robots[robot].team).inverse() * self.pose;
   robotPose.translation = own.translation + (oracle ? Vector2f::Zero() : poseError);
@@ -127,8 +128,8 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
     if(!p.oracle)
     {
       Vector2f& error = obstacleErrors[i];
-      error.x() = correlated(error.x(), p.obstacleNoise, frameSeconds);
-      error.y() = correlated(error.y(), p.obstacleNoise, frameSeconds);
+      error.x() = correlated(error.x(), p.obstacleNoise);
+      error.y() = correlated(error.y(), p.obstacleNoise);
       relative += error;
     }
     const bool known = p.oracle || distance < p.obstacleTeamDistance;

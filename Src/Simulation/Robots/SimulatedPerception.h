@@ -42,8 +42,8 @@ private:
   void updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, BallModel& ballModel);
   void updateObstacles(const SimModel& model, const WorldState& state, ObstacleModel& obstacleModel);
 
-  /** Moves a correlated error one frame on (dt s): e = a e + sqrt(1 - a^2) sigma n. */
-  float correlated(float error, float sigma, float dt);
+  /** Moves a correlated error one frame on: e = a e + sqrt(1 - a^2) sigma n, a = exp(-frame's seconds / time constant). */
+  float correlated(float error, float sigma);
 
   int robot;
   SimRandom random;
@@ -53,6 +53,8 @@ private:
   std::array<Vector2f, maxSimRobots> obstacleErrors; /**< Zeroed in the constructor (Eigen does not initialise). */
   float modelTimeConstant = 1.f;
   float frameSeconds = 0.f;
+  float noiseDecay = 0.f; /**< a of correlated() in this frame */
+  float noiseInnovation = 1.f; /**< sqrt(1 - a^2) of correlated() in this frame */
   bool hasEstimate = false;
   Vector2f estimatePosition = Vector2f::Zero(); /**< The last estimate in the world frame. */
   Vector2f estimateVelocity = Vector2f::Zero();

@@ -26,6 +26,10 @@ namespace
   /** Whether the process catches SIGINT and SIGTERM now (its SigCgt mask in /proc). */
   bool catchesSignals(pid_t pid)
   {
+    // Before its exec the child still has this process's handlers (a test before may have set some).
+    std::error_code error;
+    if(std::filesystem::read_symlink("/proc/" + std::to_string(pid) + "/exe", error) == std::filesystem::read_symlink("/proc/self/exe", error))
+      return false;
     std::ifstream status("/proc/" + std::to_string(pid) + "/status");
     for(std::string line; std::getline(status, line);)
       if(line.rfind("SigCgt:", 0) == 0)
