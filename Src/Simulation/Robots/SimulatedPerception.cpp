@@ -114,6 +114,7 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
   if(self.phase == SimRobotState::offField)
     return;
   const int team = model.robots[robot].team;
+  // The inverse pose's rotation is -rotation: its sine and cosine serve every robot (as Pose2f's operator* would compute them).
   const Pose2f inverse = self.pose.inverse();
   const float c = std::cos(-self.pose.rotation), s = std::sin(-self.pose.rotation);
   for(int i = 0; i < state.robotCount; ++i)
@@ -121,7 +122,8 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
     const SimRobotState& other = state.robots[i];
     if(i == robot || other.phase == SimRobotState::offField)
       continue;
-    Vector2f relative = inverse * other.pose.translation;
+    const Vector2f& at = other.pose.translation;
+    Vector2f relative(c * at.x() - s * at.y() + inverse.translation.x(), s * at.x() + c * at.y() + inverse.translation.y()); // inverse * at
     const float distance = relative.norm();
     if(!p.oracle && distance > p.obstacleMaxDistance)
       continue;
