@@ -148,20 +148,12 @@ void CommonOptions::addPicture(CLI::App& app, std::string& camera, int& width, i
 
 std::vector<CLI::Option*> CommonOptions::addEncoding(CLI::App& app, VideoEncoding& encoding)
 {
-  const auto names = [](const auto& list) {
-    std::vector<std::string> all;
-    for(const char* name : list)
-      all.emplace_back(name);
-    return all;
-  };
-  const std::vector<std::string> presets = names(VideoEncoding::presets), tunes = names(VideoEncoding::tunes);
-  std::string presetList, tuneList;
-  for(const std::string& name : presets)
-    presetList += (presetList.empty() ? "" : ", ") + name;
-  for(const std::string& name : tunes)
-    tuneList += (tuneList.empty() ? "" : ", ") + name;
-  return {app.add_option("--preset", encoding.preset, "x264's preset, the trade of encoding time for file size: " + presetList)->check(CLI::IsMember(presets))->capture_default_str()->type_name("P"),
-    app.add_option("--tune", encoding.tune, "x264's tune (default none): " + tuneList)->check(CLI::IsMember(tunes))->type_name("T"),
+  const auto names = [](const auto& list) { return std::vector<std::string>(list.begin(), list.end()); };
+  return {app.add_option("--preset", encoding.preset, "x264's preset, the trade of encoding time for file size (fastest first)")
+            ->check(CLI::IsMember(names(VideoEncoding::presets)))
+            ->capture_default_str()
+            ->type_name("P"),
+    app.add_option("--tune", encoding.tune, "x264's tune (default none)")->check(CLI::IsMember(names(VideoEncoding::tunes)))->type_name("T"),
     app.add_option("--crf", encoding.crf, "x264's constant rate factor: lower is better and larger (18 looks lossless, +6 halves the size)")->check(range(0, 51))->capture_default_str()->type_name("Q"),
     app.add_flag_callback(
       "--no-faststart", [&encoding] { encoding.fastStart = false; }, "leave the MP4's index at the end (by default it comes first, so that browsers play while loading)")};
