@@ -18,26 +18,25 @@ namespace
   }
 }
 
-void SimulatedGameController::fillTeam(const SimModel& model, const WorldState& state, int team, RoboCup::TeamInfo& teamInfo)
+SimulatedGameController::SimulatedGameController(const SimModel& model, int robot) : robot(robot)
 {
-  teamInfo.teamNumber = static_cast<std::uint8_t>(teamNumber(model, team));
-  teamInfo.score = static_cast<std::uint8_t>(std::clamp(state.game.score[team], 0, 255));
-  if(colorsForRobots != state.robotCount)
-  {
-    colorsForRobots = state.robotCount;
-    colors[0] = colors[1] = -1;
-  }
-  if(colors[team] < 0)
+  for(int team = 0; team < 2; ++team)
   {
     colors[team] = TEAM_BLUE;
-    for(int i = state.robotCount - 1; i >= 0; --i) // the team's last robot names its colour
+    for(int i = static_cast<int>(model.robots.size()) - 1; i >= 0; --i) // the team's last robot names its colour
       if(model.robots[i].team == team)
       {
         colors[team] = teamColor(model.robots[i].teamColor, team);
         break;
       }
   }
-  teamInfo.teamColor = static_cast<std::uint8_t>(colors[team]);
+}
+
+void SimulatedGameController::fillTeam(const SimModel& model, const WorldState& state, int team, RoboCup::TeamInfo& teamInfo)
+{
+  teamInfo.teamNumber = static_cast<std::uint8_t>(teamNumber(model, team));
+  teamInfo.score = static_cast<std::uint8_t>(std::clamp(state.game.score[team], 0, 255));
+  teamInfo.teamColor = colors[team];
   for(RoboCup::RobotInfo& player : teamInfo.players)
     player = RoboCup::RobotInfo{PENALTY_NONE, 0};
   for(int i = 0; i < state.robotCount; ++i)

@@ -20,7 +20,8 @@
 class SimulatedGameController
 {
 public:
-  explicit SimulatedGameController(int robot) : robot(robot) {}
+  /** The controller of one robot of the model (each team's colour is looked up by name here, once). */
+  SimulatedGameController(const SimModel& model, int robot);
 
   void update(const SimModel& model, const WorldState& state, GameInfo& gameInfo, OwnTeamInfo& ownTeamInfo, OpponentTeamInfo& opponentTeamInfo,
     RobotInfo& robotInfo, ExtendedGameInfo& extendedGameInfo, FrameInfo& frameInfo, MotionInfo& motionInfo);
@@ -35,8 +36,7 @@ private:
   void updateExtended(const WorldState& state, const GameInfo& gameInfo, const RobotInfo& robotInfo, ExtendedGameInfo& info);
 
   int robot;
-  int colors[2] = {-1, -1}; /**< Each team's GameController colour, once looked up by name. */
-  int colorsForRobots = -1; /**< The robot count they were looked up for. */
+  std::uint8_t colors[2]; /**< Each team's GameController colour (TEAM_BLUE, ...). */
   bool penalizedLastFrame = false;
   bool everPenalized = false;
   unsigned timeWhenLastPenaltyEnded = 0;

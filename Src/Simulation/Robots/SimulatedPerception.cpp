@@ -51,10 +51,9 @@ void SimulatedPerception::update(const SimModel& model, const WorldState& state,
 {
   const SimRobotState& self = state.robots[robot];
   const bool oracle = model.perception.oracle;
-  modelTimeConstant = model.perception.noiseTimeConstant;
-  frameSeconds = lastUpdate == 0 ? 10.f : static_cast<float>(state.time - lastUpdate) / 1000.f; // the first frame draws from the stationary distribution
+  const float frameSeconds = lastUpdate == 0 ? 10.f : static_cast<float>(state.time - lastUpdate) / 1000.f; // the first frame draws from the stationary distribution
   lastUpdate = std::max(1u, state.time);
-  noiseDecay = std::exp(-frameSeconds / std::max(1e-3f, modelTimeConstant));
+  noiseDecay = std::exp(-frameSeconds / std::max(1e-3f, model.perception.noiseTimeConstant));
   noiseInnovation = std::sqrt(std::max(0.f, 1.f - noiseDecay * noiseDecay));
   if(!oracle)
   {

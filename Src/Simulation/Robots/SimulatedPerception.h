@@ -51,8 +51,6 @@ private:
   Vector2f poseError = Vector2f::Zero();
   float rotationError = 0.f;
   std::array<Vector2f, maxSimRobots> obstacleErrors; /**< Zeroed in the constructor (Eigen does not initialise). */
-  float modelTimeConstant = 1.f;
-  float frameSeconds = 0.f;
   float noiseDecay = 0.f; /**< a of correlated() in this frame */
   float noiseInnovation = 1.f; /**< sqrt(1 - a^2) of correlated() in this frame */
   bool hasEstimate = false;

@@ -20,7 +20,7 @@ namespace
   }
 }
 
-SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::string& configDirectory, const std::string& scenario, std::uint64_t seed) : index(index), perception(index, seed), gameController(index), frameSeconds(1.f / static_cast<float>(model.match.behaviorRate))
+SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::string& configDirectory, const std::string& scenario, std::uint64_t seed) : index(index), perception(index, seed), gameController(model, index), frameSeconds(1.f / static_cast<float>(model.match.behaviorRate))
 {
   const SimModel::Robot& robot = model.robots[index];
   Settings settings;

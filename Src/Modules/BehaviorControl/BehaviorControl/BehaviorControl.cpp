@@ -157,7 +157,7 @@ void BehaviorControl::update(ActivationGraph& graph)
     const CardActivation& activation = activations[i];
     CardActivation& written = graphWritten[i];
     ActivationGraph::Node& node = graph.graph[i];
-    if(written.card != activation.card || written.state != activation.state || !written.card)
+    if(written.card != activation.card || written.state != activation.state)
     {
       node.option = activation.card;
       node.state = activation.state ? activation.state : "";
