@@ -5,6 +5,7 @@
 #include "SimulatedPerception.h"
 #include "Simulation/World/SimPhysics.h"
 #include "Tools/Math/BHMath.h"
+#include "Tools/Math/PoseTransform.h"
 #include <algorithm>
 #include <bitset>
 #include <cmath>
@@ -113,16 +114,13 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
   if(self.phase == SimRobotState::offField)
     return;
   const int team = model.robots[robot].team;
-  // The inverse pose's rotation is -rotation: its sine and cosine serve every robot (as Pose2f's operator* would compute them).
-  const Pose2f inverse = self.pose.inverse();
-  const float c = std::cos(-self.pose.rotation), s = std::sin(-self.pose.rotation);
+  const PoseTransform toRobot(self.pose.inverse()); // one sine and cosine for every robot seen
   for(int i = 0; i < state.robotCount; ++i)
   {
     const SimRobotState& other = state.robots[i];
     if(i == robot || other.phase == SimRobotState::offField)
       continue;
-    const Vector2f& at = other.pose.translation;
-    Vector2f relative(c * at.x() - s * at.y() + inverse.translation.x(), s * at.x() + c * at.y() + inverse.translation.y()); // inverse * at
+    Vector2f relative = toRobot * other.pose.translation;
     const float distance = relative.norm();
     if(!p.oracle && distance > p.obstacleMaxDistance)
       continue;
@@ -142,7 +140,7 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
       type = Obstacle::fallenSomeRobot;
     const float length = relative.norm();
     const Vector2f side = length > 1.f ? Vector2f(Vector2f(-relative.y(), relative.x()) * (model.robot.radius / length)) : Vector2f(0.f, model.robot.radius);
-    const Vector2f velocity(c * other.velocity.x() - s * other.velocity.y(), s * other.velocity.x() + c * other.velocity.y());
+    const Vector2f velocity = toRobot.rotate(other.velocity);
     obstacleModel.obstacles.emplace_back(Matrix2f::Identity() * sqr(std::max(1.f, p.obstacleNoise)), relative, relative + side, relative - side, velocity / 1000.f, state.time, type);
   }
 }

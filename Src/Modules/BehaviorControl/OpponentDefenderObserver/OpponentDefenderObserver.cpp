@@ -8,6 +8,7 @@
 #include "Tools/BehaviorControl/ClippedParameter.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Debugging/Debugging.h"
+#include "Tools/Math/PoseTransform.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -155,7 +156,7 @@ int OpponentDefenderObserver::identify() const
     bool known = obstacle.type == Obstacle::opponent || obstacle.type == Obstacle::fallenOpponent;
     if(!known && obstacle.type != Obstacle::someRobot && obstacle.type != Obstacle::fallenSomeRobot)
       continue;
-    const Vector2f onField = theRobotPose * obstacle.center;
+    const Vector2f& onField = obstaclesOnField[i];
     if(!known)
     {
       // A robot too far away to be told apart is a teammate if one says it is there, else an opponent.
@@ -201,6 +202,15 @@ int OpponentDefenderObserver::identify() const
 
 bool OpponentDefenderObserver::track()
 {
+  // Every obstacle in the field frame and in the odometry frame, with one sine and cosine of each pose.
+  const PoseTransform toField(theRobotPose), toOdometry(theOdometryData);
+  obstaclesOnField.clear();
+  obstaclesInOdometry.clear();
+  for(const Obstacle& obstacle : theObstacleModel.obstacles)
+  {
+    obstaclesOnField.push_back(toField * obstacle.center);
+    obstaclesInOdometry.push_back(toOdometry * obstacle.center);
+  }
   const int identified = identify();
   // Every obstacle that is not a teammate is followed (nearest neighbour in the odometry frame);
   // a track ends when it is lost or its association is ambiguous.
@@ -218,7 +228,7 @@ bool OpponentDefenderObserver::track()
     if(obstacle.type == Obstacle::teammate || obstacle.type == Obstacle::fallenTeammate || obstacle.type == Obstacle::goalpost)
       continue;
     candidates.push_back(static_cast<int>(i));
-    inOdometry.push_back(theOdometryData * obstacle.center);
+    inOdometry.push_back(obstaclesInOdometry[i]);
   }
   std::vector<char>& taken = trackTaken;
   taken.assign(candidates.size(), 0);
@@ -249,7 +259,7 @@ bool OpponentDefenderObserver::track()
       taken[bestIndex] = 1;
       t.obstacle = candidates[bestIndex];
       t.inOdometry = inOdometry[bestIndex];
-      t.onField = theRobotPose * theObstacleModel.obstacles[t.obstacle].center;
+      t.onField = obstaclesOnField[t.obstacle];
       t.lastSeen = theFrameInfo.time;
     }
     kept.push_back(t);
@@ -257,7 +267,7 @@ bool OpponentDefenderObserver::track()
   tracks.swap(kept);
   for(std::size_t k = 0; k < candidates.size(); ++k)
     if(!taken[k])
-      tracks.push_back({++trackNumber, inOdometry[k], Vector2f(theRobotPose * theObstacleModel.obstacles[candidates[k]].center), theFrameInfo.time, 0.f, candidates[k]});
+      tracks.push_back({++trackNumber, inOdometry[k], obstaclesOnField[candidates[k]], theFrameInfo.time, 0.f, candidates[k]});
   // Evidence: the time the identification rule pointed at a track, less the time it pointed at another one, forgotten slowly.
   if(identified >= 0)
     for(Track& t : tracks)

@@ -158,7 +158,7 @@ private:
 
   void update(DefenderDemonstrations& demonstrations) override;
 
-  /** The opponent defender by the identification rule, if the rule applies now (index into the obstacles). */
+  /** The opponent defender by the identification rule, if the rule applies now (index into the obstacles; obstaclesOnField filled). */
   int identify() const;
 
   /** Follows the track to this frame's obstacles; returns whether it was observed. */
@@ -195,6 +195,8 @@ private:
     bool known;
   };
   // Scratch of identify() and track(), kept between frames so that a frame allocates nothing.
+  std::vector<Vector2f> obstaclesOnField; /**< Each obstacle of this frame in the field frame (through RobotPose), filled by track(). */
+  std::vector<Vector2f> obstaclesInOdometry; /**< ... and in the odometry frame. */
   mutable std::vector<Candidate> identifyCandidates;
   mutable std::vector<Vector2f> teammatesNow; /**< Where the teammates that count are by their messages, filled by identify(). */
   std::vector<int> trackCandidates;

@@ -19,21 +19,27 @@ template<typename Registry> struct DeckOfCards : public Streamable
   bool sticky = false; /**< Keep the current card until its postconditions hold. */
   std::vector<std::string> cards; /**< Card names, highest priority first. */
 
-  /** The i-th card of the current robot's registry (looked up once; the cached card is checked by name). */
+  /**
+   * The i-th card of the current robot's registry (looked up once; the cached card is kept while
+   * cards[i] equals the name it was looked up by, so that assigning cards directly still works).
+   */
   CardBase* operator[](std::size_t i) const
   {
     const unsigned long long registry = Registry::theInstance ? Registry::theInstance->id : 0;
     if(resolvedFor != registry || resolved.size() != cards.size())
     {
-      resolved.assign(cards.size(), nullptr);
+      resolved.assign(cards.size(), {});
       resolvedFor = registry;
     }
-    CardBase*& card = resolved[i];
-    if(!card || cards[i] != card->cardName)
-      card = Registry::theInstance ? Registry::theInstance->getCard(cards[i]) : nullptr;
-    if(!card)
+    Resolved& entry = resolved[i];
+    if(!entry.card || cards[i] != entry.name) // std::string == std::string: the sizes first, then the bytes
+    {
+      entry.card = Registry::theInstance ? Registry::theInstance->getCard(cards[i]) : nullptr;
+      entry.name = cards[i];
+    }
+    if(!entry.card)
       throw std::logic_error("card '" + cards[i] + "' does not exist");
-    return card;
+    return entry.card;
   }
 
   bool contains(const CardBase* card) const
@@ -56,7 +62,12 @@ template<typename Registry> struct DeckOfCards : public Streamable
   }
 
 private:
-  mutable std::vector<CardBase*> resolved; /**< The cards of the names, once looked up. */
+  struct Resolved
+  {
+    CardBase* card = nullptr;
+    std::string name; /**< The name it was looked up by. */
+  };
+  mutable std::vector<Resolved> resolved; /**< The cards of the names, once looked up. */
   mutable unsigned long long resolvedFor = 0; /**< The id of the registry they were looked up in. */
 };
 

@@ -480,6 +480,20 @@ TEST_F(DealerTest, DeckIndexingAndContains)
   EXPECT_EQ(errorOf<std::logic_error>([&] { deck[0]; }), "card 'TestFwDlNoSuchCard' does not exist");
 }
 
+TEST_F(DealerTest, DeckFollowsNamesChangedInPlace)
+{
+  // The deck caches the looked-up cards; a name written over in place (same length, same buffer) must not keep the old card.
+  setDeck({"TestFwDlCardA", "TestFwDlCardB"});
+  EXPECT_EQ(deck[0], cards.getCard("TestFwDlCardA"));
+  EXPECT_EQ(deck[1], cards.getCard("TestFwDlCardB"));
+  deck.cards[0].back() = 'D';
+  deck.cards[1] = "TestFwDlCardC";
+  EXPECT_EQ(deck[0], cards.getCard("TestFwDlCardD"));
+  EXPECT_EQ(deck[1], cards.getCard("TestFwDlCardC"));
+  d.pre = true;
+  EXPECT_EQ(frame(), "TestFwDlCardD");
+}
+
 TEST_F(DealerTest, DeckIsReadFromCfg)
 {
   STREAMABLE(Decks,
