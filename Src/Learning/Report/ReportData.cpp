@@ -277,7 +277,7 @@ nlohmann::json ReportData::tables(const ReportInput& input)
   }
   for(const std::string& suffix : {std::string(), preset})
   {
-    for(const std::string stage : {"expert" + suffix, "otherOpponent" + suffix})
+    for(const std::string& stage : {"expert" + suffix, "otherOpponent" + suffix})
       if(input.has(stage))
         fromStage(input, stage, [&](const Json& json) { tables[stage] = evaluationTable(input.files.at(stage), json); });
     // Stages of an evaluate from before the diagnosis have none.
