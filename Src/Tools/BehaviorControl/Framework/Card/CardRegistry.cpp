@@ -5,6 +5,7 @@
  */
 
 #include "CardRegistryBase.h"
+#include "Tools/BehaviorControl/Framework/FrameHooks.h"
 
 void CardBase::call()
 {
@@ -41,6 +42,7 @@ void CardRegistryBase::createCards(const std::vector<const CardDescriptor*>& des
     cards.back()->registry = this;
     cardTypes.push_back(descriptor);
   }
+  findFrameHooks();
 }
 
 void CardRegistryBase::copyCards(const CardRegistryBase& other)
@@ -50,6 +52,25 @@ void CardRegistryBase::copyCards(const CardRegistryBase& other)
     cards.emplace_back(other.cardTypes[i]->copy(*other.cards[i]));
     cards.back()->registry = this;
     cardTypes.push_back(other.cardTypes[i]);
+  }
+  findFrameHooks();
+}
+
+void CardRegistryBase::findFrameHooks()
+{
+  struct PlainCard : public CardBase
+  {
+    PlainCard() : CardBase("") {}
+    void execute() override {}
+  } plain;
+  preProcessing.clear();
+  postProcessing.clear();
+  for(const auto& card : cards)
+  {
+    if(FrameHooks::overridden<CardBase>(*card, plain, &CardBase::preProcess))
+      preProcessing.push_back(card.get());
+    if(FrameHooks::overridden<CardBase>(*card, plain, &CardBase::postProcess))
+      postProcessing.push_back(card.get());
   }
 }
 
@@ -67,12 +88,12 @@ void CardRegistryBase::preProcess(unsigned time)
   currentFrameTime = time;
   activations.clear();
   depth = 0;
-  for(auto& card : cards)
+  for(CardBase* card : preProcessing)
     card->preProcess();
 }
 
 void CardRegistryBase::postProcess()
 {
-  for(auto& card : cards)
+  for(CardBase* card : postProcessing)
     card->postProcess();
 }

@@ -41,9 +41,9 @@ public:
   /** A card by name, or nullptr. */
   CardBase* getCard(const std::string& name) const;
 
-  /** Starts a frame: counts it, sets its time and calls every card's preProcess(). */
+  /** Starts a frame: counts it, sets its time and calls every card's preProcess() that is overridden. */
   void preProcess(unsigned time);
-  /** Ends a frame: calls every card's postProcess(). */
+  /** Ends a frame: calls every card's postProcess() that is overridden. */
   void postProcess();
 
   const unsigned long long id; /**< Unique among all registries ever created (decks cache their cards per registry). */
@@ -72,7 +72,12 @@ private:
   friend class CardBase;
   std::vector<std::unique_ptr<CardBase>> cards;
   std::vector<const CardDescriptor*> cardTypes; /**< The descriptor of each card. */
+  std::vector<CardBase*> preProcessing; /**< The cards that override preProcess(). */
+  std::vector<CardBase*> postProcessing; /**< The cards that override postProcess(). */
   int depth = 0;
+
+  /** Fills preProcessing and postProcessing from cards. */
+  void findFrameHooks();
 };
 
 /**

@@ -5,6 +5,7 @@
  */
 
 #include "SkillRegistryBase.h"
+#include "Tools/BehaviorControl/Framework/FrameHooks.h"
 #include <stdexcept>
 
 thread_local SkillRegistry* SkillRegistry::theInstance = nullptr;
@@ -74,6 +75,7 @@ SkillRegistry::SkillRegistry(const std::map<std::string, std::string>& chosenImp
   }
   for(auto& [name, skill] : interfaces)
     linkInterface(*skill);
+  findFrameHooks();
 }
 
 SkillRegistry::SkillRegistry(const SkillRegistry& other) : frame(other.frame), currentFrameTime(other.currentFrameTime)
@@ -93,6 +95,7 @@ SkillRegistry::SkillRegistry(const SkillRegistry& other) : frame(other.frame), c
     implementationOf[skill] = copyOf.at(implementation);
   for(auto& [name, skill] : interfaces)
     linkInterface(*skill);
+  findFrameHooks();
 }
 
 SkillRegistry::~SkillRegistry()
@@ -118,17 +121,31 @@ void SkillRegistry::checkImplemented() const
     throw std::runtime_error("skills called but not implemented: " + missing);
 }
 
+void SkillRegistry::findFrameHooks()
+{
+  SkillImplementationBase plain("");
+  preProcessing.clear();
+  postProcessing.clear();
+  for(const auto& implementation : implementations)
+  {
+    if(FrameHooks::overridden(*implementation, plain, &SkillImplementationBase::preProcess))
+      preProcessing.push_back(implementation.get());
+    if(FrameHooks::overridden(*implementation, plain, &SkillImplementationBase::postProcess))
+      postProcessing.push_back(implementation.get());
+  }
+}
+
 void SkillRegistry::preProcess(unsigned time)
 {
   ++frame;
   currentFrameTime = time;
-  for(auto& implementation : implementations)
+  for(SkillImplementationBase* implementation : preProcessing)
     implementation->preProcess();
 }
 
 void SkillRegistry::postProcess()
 {
-  for(auto& implementation : implementations)
+  for(SkillImplementationBase* implementation : postProcessing)
     implementation->postProcess();
 }
 

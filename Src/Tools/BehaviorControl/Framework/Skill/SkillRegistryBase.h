@@ -195,9 +195,9 @@ public:
   /** Throws std::runtime_error naming every called skill that has no implementation. */
   void checkImplemented() const;
 
-  /** Starts a behaviour frame (calls every implementation's preProcess). */
+  /** Starts a behaviour frame (calls every implementation's preProcess() that is overridden). */
   void preProcess(unsigned time);
-  /** Ends a behaviour frame. */
+  /** Ends a behaviour frame (calls every implementation's postProcess() that is overridden). */
   void postProcess();
 
   unsigned frame = 0; /**< Behaviour frames started so far. */
@@ -211,6 +211,10 @@ private:
   std::vector<const SkillImplementationDescriptor*> implementationTypes; /**< The descriptor of each implementation. */
   std::map<std::string, SkillImplementationBase*> implementationOf; /**< Interface name -> chosen implementation. */
   std::map<std::string, std::unique_ptr<SkillInterfaceBase>> interfaces;
+  std::vector<SkillImplementationBase*> preProcessing; /**< The implementations that override preProcess(). */
+  std::vector<SkillImplementationBase*> postProcessing; /**< The implementations that override postProcess(). */
 
   void linkInterface(SkillInterfaceBase& skill);
+  /** Fills preProcessing and postProcessing from implementations. */
+  void findFrameHooks();
 };

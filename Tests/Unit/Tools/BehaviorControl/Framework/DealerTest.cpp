@@ -44,6 +44,8 @@ namespace TestFwDl
     unsigned lastFrameTime = 0;
   };
   Control control[4];
+  int framePre = 0; /**< Calls of TestFwDlHookedCard's preProcess() ... */
+  int framePost = 0; /**< ... and postProcess(). */
   std::vector<std::string> log;
   DeckOfCards<CardRegistry> subDeck;
 
@@ -138,6 +140,18 @@ STREAMABLE(TestFwDlOther,
 {,
   (int)(0) level,
 });
+
+/** Overrides the frame hooks (private virtual in CardBase): the registry calls them every frame. */
+CARD(TestFwDlHookedCard,
+{,
+});
+class TestFwDlHookedCard : public TestFwDlHookedCardBase
+{
+  void execute() override {}
+  void preProcess() override { ++TestFwDl::framePre; }
+  void postProcess() override { ++TestFwDl::framePost; }
+};
+MAKE_CARD(TestFwDlHookedCard);
 
 /** REQUIRES and USES; not registered (no MAKE_CARD), see the file comment. */
 CARD(TestFwDlRequiringCard,
@@ -492,6 +506,21 @@ TEST_F(DealerTest, DeckFollowsNamesChangedInPlace)
   EXPECT_EQ(deck[1], cards.getCard("TestFwDlCardC"));
   d.pre = true;
   EXPECT_EQ(frame(), "TestFwDlCardD");
+}
+
+TEST_F(DealerTest, OverriddenFrameHooksAreCalledEveryFrameAlsoInACopiedRegistry)
+{
+  TestFwDl::framePre = TestFwDl::framePost = 0;
+  setDeck({"TestFwDlFallbackCard"});
+  frame();
+  frame();
+  EXPECT_EQ(TestFwDl::framePre, 2);
+  EXPECT_EQ(TestFwDl::framePost, 2);
+  CardRegistry copy(cards);
+  copy.preProcess(2000);
+  copy.postProcess();
+  EXPECT_EQ(TestFwDl::framePre, 3);
+  EXPECT_EQ(TestFwDl::framePost, 3);
 }
 
 TEST_F(DealerTest, DeckIsReadFromCfg)
