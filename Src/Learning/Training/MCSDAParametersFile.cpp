@@ -143,7 +143,7 @@ int readDecisionPeriod()
   const std::string path = File::findConfigFile(file);
   if(path.empty())
     throw ConfigError(file + ": parameter file of DefenderActionProvider not found on the configuration search path");
-  DefenderActionProviderModule::Parameters provider;
+  DefenderActionProviderModule::Parameters provider{}; // value-initialised (the reader streams into every field)
   InMapFile stream(path);
   stream >> provider;
   ParameterRules rules(stream);

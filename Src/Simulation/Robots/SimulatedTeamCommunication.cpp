@@ -6,7 +6,7 @@
 #include <algorithm>
 
 SimulatedTeamCommunication::SimulatedTeamCommunication(const SimModel& model, std::uint64_t seed) : model(model), random(seed), nextSend(model.robots.size(), 0), store(model.robots.size(), std::vector<Teammate>(model.robots.size())),
-                                                                                                    has(model.robots.size(), std::vector<bool>(model.robots.size(), false)), changed(model.robots.size(), false), received(model.robots.size(), 0)
+                                                                                                    has(model.robots.size(), std::vector<bool>(model.robots.size(), false)), fresh(has), changed(model.robots.size(), false), received(model.robots.size(), 0)
 {
   // Robots do not all send in the same frame.
   for(std::size_t i = 0; i < nextSend.size(); ++i)
@@ -37,7 +37,10 @@ void SimulatedTeamCommunication::deliver(unsigned now)
         continue;
       store[receiver][message.sender] = message.content;
       store[receiver][message.sender].timeWhenLastPacketReceived = now;
+      if(!has[receiver][message.sender])
+        fresh[receiver].assign(model.robots.size(), true); // a new sender moves the entries after it
       has[receiver][message.sender] = true;
+      fresh[receiver][message.sender] = true;
       changed[receiver] = true;
       ++received[receiver];
     }
@@ -50,16 +53,17 @@ bool SimulatedTeamCommunication::receive(int robot, TeamData& teamData)
   if(!changed[robot])
     return false;
   changed[robot] = false;
-  // Assigned over the entries there (their obstacle lists keep their capacity), appended past them.
+  // The fresh entries assigned over those there (their obstacle lists keep their capacity), appended past them.
   std::size_t teammates = 0;
   teamData.numberOfActiveTeammates = 0;
   for(std::size_t sender = 0; sender < model.robots.size(); ++sender)
     if(has[robot][sender])
     {
-      if(teammates < teamData.teammates.size())
-        teamData.teammates[teammates] = store[robot][sender];
-      else
+      if(teammates >= teamData.teammates.size())
         teamData.teammates.push_back(store[robot][sender]);
+      else if(fresh[robot][sender])
+        teamData.teammates[teammates] = store[robot][sender];
+      fresh[robot][sender] = false;
       ++teammates;
       teamData.numberOfActiveTeammates += store[robot][sender].isPenalized ? 0 : 1;
     }

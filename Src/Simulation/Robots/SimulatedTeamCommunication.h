@@ -35,7 +35,9 @@ public:
   void deliver(unsigned now);
 
   /**
-   * Updates a robot's TeamData if something arrived for it since the last call.
+   * Updates a robot's TeamData if something arrived for it since the last call: only the
+   * entries of senders whose message arrived are written (teamData must be what the previous
+   * call for this robot left, as the robot's own TeamData is).
    * @return Whether it changed.
    */
   bool receive(int robot, TeamData& teamData);
@@ -54,6 +56,7 @@ private:
   ReusingQueue<Message> inTransit;
   std::vector<std::vector<Teammate>> store; /**< [receiver][sender] */
   std::vector<std::vector<bool>> has;
+  std::vector<std::vector<bool>> fresh; /**< [receiver][sender]: store's entry not yet in the receiver's TeamData. */
   std::vector<bool> changed;
   std::vector<unsigned> received;
 };
