@@ -186,12 +186,13 @@ expected="$(sed -n '/name = Cognition/,/^    \];/p' "$WORK/tree.orig/Config/Scen
   | sed '/DamageConfigurationHead/a\
       {representation = DefenderAction; provider = DefenderActionProvider;},\
       {representation = DefenderDemonstrations; provider = OpponentDefenderObserver;},\
-      {representation = DefenderPolicy; provider = DefenderPolicyProvider;},')"
+      {representation = DefenderPolicy; provider = DefenderPolicyProvider;},\
+      {representation = DefenderRole; provider = DefenderPolicyProvider;},')"
 [[ "$(sed -n '/name = Cognition/,/^    \];/p' "$T/Config/Scenarios/Default/threads.cfg")" == "$expected" ]] \
   || fail "Default/threads.cfg: providers not in sorted place in the Cognition thread"
-[[ $(grep -c 'provider = Defender\|provider = OpponentDefenderObserver' "$T/Config/Scenarios/Default/threads.cfg") -eq 3 ]] \
+[[ $(grep -c 'provider = Defender\|provider = OpponentDefenderObserver' "$T/Config/Scenarios/Default/threads.cfg") -eq 4 ]] \
   || fail "Default/threads.cfg: providers added more than once or outside Cognition"
-[[ $(grep -c 'Defender' "$T/Config/Scenarios/2D/threads.cfg") -eq 3 ]] || fail "2D/threads.cfg: providers missing"
+[[ $(grep -c 'Defender' "$T/Config/Scenarios/2D/threads.cfg") -eq 4 ]] || fail "2D/threads.cfg: providers missing"
 cmp -s "$WORK/tree.orig/Config/Scenarios/Replay/threads.cfg" "$T/Config/Scenarios/Replay/threads.cfg" \
   || fail "Replay/threads.cfg (no BehaviorControl) was changed"
 # No defender card anywhere: MCSDADefenderCard goes before the catch-all card of normalPlay.

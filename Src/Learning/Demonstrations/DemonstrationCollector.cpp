@@ -47,7 +47,7 @@ DemonstrationCollector::DemonstrationCollector(Match& match, int learnerTeam) : 
     if(model.robots[i].team == learnerTeam)
       observers.push_back(&match.robot(static_cast<int>(i)).process().get<DefenderDemonstrations>("DefenderDemonstrations"));
   counts.assign(observers.size(), 0);
-  expert = model.robotIndex(1 - learnerTeam, model.match.defenderNumber);
+  expert = model.robotIndex(1 - learnerTeam, model.defenderNumber);
   // The recogniser's own parameters, as the learner team's robots read them.
   Settings settings;
   settings.scenario = match.setup().scenarios[learnerTeam];

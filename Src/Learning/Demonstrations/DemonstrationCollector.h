@@ -40,7 +40,7 @@ class DemonstrationCollector
 public:
   /**
    * @param learnerTeam The team whose robots observe (0 or 1); the other team's player
-   *        model.match.defenderNumber is the expert.
+   *        model.defenderNumber is the expert.
    */
   DemonstrationCollector(Match& match, int learnerTeam);
 

@@ -70,10 +70,10 @@ HeadToHeadMatch HeadToHead::play(const MatchSetup& setup, const SimModel& model,
   if(learnerTeam != 0 && learnerTeam != 1)
     throw std::invalid_argument("the learner's team is 0 or 1, not " + std::to_string(learnerTeam));
   const int baselineTeam = 1 - learnerTeam;
-  const int learnerDefender = model.robotIndex(learnerTeam, model.match.defenderNumber);
-  const int baselineDefender = model.robotIndex(baselineTeam, model.match.defenderNumber);
+  const int learnerDefender = model.robotIndex(learnerTeam, model.defenderNumber);
+  const int baselineDefender = model.robotIndex(baselineTeam, model.defenderNumber);
   if(learnerDefender < 0 || baselineDefender < 0)
-    throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in each team");
+    throw std::runtime_error("the scene has no player " + std::to_string(model.defenderNumber) + " (the defender) in each team");
   MatchSetup one = setup;
   one.seed = seed;
   if(learnerTeam == 1)

@@ -16,9 +16,9 @@
 
 PolicyMatchResult PolicyEvaluation::play(const MatchSetup& setup, const SimModel& model, const DefenderPolicy& policy, const MCSDAParameters* search, bool playSearch)
 {
-  const int learner = model.robotIndex(0, model.match.defenderNumber);
+  const int learner = model.robotIndex(0, model.defenderNumber);
   if(learner < 0)
-    throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in the first team");
+    throw std::runtime_error("the scene has no player " + std::to_string(model.defenderNumber) + " (the defender) in the first team");
   Match match(setup, model);
   installPolicy(match, learner, policy);
   PolicyMatchResult result;

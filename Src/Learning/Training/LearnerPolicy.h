@@ -15,12 +15,10 @@
 DefenderPolicy singleActionPolicy(DefenderAction::Action action, const std::string& name);
 
 /**
- * Plays the first step if none was played yet, then gives robot `robot` the policy. The robots
- * that are not a defender (player match.defenderNumber) never play the MCSDA card: their policy,
- * the file's, is dropped (they then decide "stand" for nobody), so that copies and snapshots of the
- * match do not carry ten copies of a large forest; the match is the same.
+ * Plays the first step if none was played yet, then gives robot `robot` the policy (the other
+ * robots have none: DefenderPolicyProvider loads the file's policy only in the defenders).
  */
 void installPolicy(Match& match, int robot, const DefenderPolicy& policy);
 
-/** Gives the defender (player match.defenderNumber) of team 0 or 1 the policy; throws std::runtime_error if the team has none. */
+/** Gives the defender (player SimModel::defenderNumber) of team 0 or 1 the policy; throws std::runtime_error if the team has none. */
 void installDefenderPolicy(Match& match, int team, const DefenderPolicy& policy);

@@ -44,9 +44,9 @@ std::vector<RolloutStart> RollIn::play(const DefenderPolicy& policy, std::uint64
 
 int RollIn::learnerIndex() const
 {
-  const int learner = model.robotIndex(learnerTeam, model.match.defenderNumber);
+  const int learner = model.robotIndex(learnerTeam, model.defenderNumber);
   if(learner < 0)
-    throw std::runtime_error("the scene has no player " + std::to_string(model.match.defenderNumber) + " (the defender) in the first team");
+    throw std::runtime_error("the scene has no player " + std::to_string(model.defenderNumber) + " (the defender) in the first team");
   return learner;
 }
 

@@ -51,7 +51,7 @@ std::string MatchReport::table(const Match& match)
     const std::string goalSide = p.rewardSamples ? format("%.2f", p.goalSideShare()) : std::string("-");
     char line[180];
     std::snprintf(line, sizeof(line), "%-10s %6d %6d %6d %8d %14d %6d %10d  %6s  %9s%s\n", model.robots[i].name.c_str(), p.goals, p.shots, p.kicks, p.touches, p.interceptions, p.falls,
-      p.penalties, reward.c_str(), goalSide.c_str(), p.number == model.match.defenderNumber ? "  (defender)" : "");
+      p.penalties, reward.c_str(), goalSide.c_str(), p.number == model.defenderNumber ? "  (defender)" : "");
     out << line;
   }
   return out.str();

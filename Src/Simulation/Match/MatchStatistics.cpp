@@ -72,7 +72,7 @@ void MatchStatistics::addEvents(const SimModel& model, const WorldState& state, 
           ++player->goals;
         lastTouchTeam = -1;
         const int conceding = 1 - event.team;
-        const int defender = model.robotIndex(conceding, model.match.defenderNumber);
+        const int defender = model.robotIndex(conceding, model.defenderNumber);
         if(defender >= 0)
           playerStats[defender].diagnosis.concededGoals.push_back(shotPending[conceding] ? lastShotAgainst[conceding] : situation(model, state, conceding));
         shotPending = {false, false};
@@ -107,7 +107,7 @@ void MatchStatistics::addStep(const SimModel& model, const WorldState& state)
   nextRewardSample = playing + static_cast<unsigned>(model.match.rewardSamplePeriod);
   const float diagonal = model.fieldDiagonal();
   for(int i = 0; i < state.robotCount; ++i)
-    if(model.robots[i].number == model.match.defenderNumber && state.robots[i].phase != SimRobotState::offField)
+    if(model.robots[i].number == model.defenderNumber && state.robots[i].phase != SimRobotState::offField)
     {
       const Vector2f& robot = state.robots[i].pose.translation;
       const float distance = (robot - state.ball.position).norm();
@@ -128,7 +128,7 @@ ConcededGoalSituation MatchStatistics::situation(const SimModel& model, const Wo
   ConcededGoalSituation result;
   const Pose2f toTeam = -SimModel::teamToWorld(team);
   result.ball = toTeam * state.ball.position;
-  const int defender = model.robotIndex(team, model.match.defenderNumber), keeper = model.robotIndex(team, 1);
+  const int defender = model.robotIndex(team, model.defenderNumber), keeper = model.robotIndex(team, 1);
   if(defender >= 0)
     result.defender = toTeam * state.robots[defender].pose.translation;
   if(keeper >= 0)

@@ -5,6 +5,8 @@
 #include "SimModel.h"
 #include "Tools/Messages.h"
 #include "Platform/File.h"
+#include "Modules/BehaviorControl/DefenderPolicyProvider/DefenderPolicyProvider.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
 #include "Representations/Configuration/BallSpecificationFile.h"
 #include "Simulation/Scene/SceneModel.h"
 #include "Tools/Global.h"
@@ -25,6 +27,21 @@ void loadSimParameters(Streamable& parameters, const std::string& configDirector
   ParameterRules rules(stream);
   checkRules(rules);
   rules.check();
+}
+
+int loadDefenderNumber()
+{
+  const std::string file = "defenderPolicyProvider.cfg";
+  const std::string path = File::findConfigFile(file);
+  if(path.empty())
+    throw ConfigError(Messages::notOnSearchPath(file) + " (the parameters of DefenderPolicyProvider, with the defender's number)");
+  DefenderPolicyProviderModule::Parameters parameters{};
+  InMapFile stream(path);
+  stream >> parameters;
+  ParameterRules rules(stream);
+  rules.within("defenderNumber", parameters.defenderNumber, 1, MAX_NUM_PLAYERS); // a player number, as RobotInfo has it
+  rules.check();
+  return parameters.defenderNumber;
 }
 
 int SimModel::teamSize(int team) const
@@ -53,6 +70,7 @@ SimModel SimModel::build(const SceneModel& scene, const std::string& configDirec
     Global::Scope scope(settings, configDirectory);
     model.field.load();
     loadBallSpecification(model.ballSpecification);
+    model.defenderNumber = loadDefenderNumber();
   }
   loadSimParameters(model.robot, configDirectory, "robot.cfg", [&model](ParameterRules& rules) { SimParameterRules::check(rules, model.robot); });
   loadSimParameters(model.referee, configDirectory, "referee.cfg", [&model](ParameterRules& rules) { SimParameterRules::check(rules, model.referee, model.field); });

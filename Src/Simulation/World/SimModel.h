@@ -43,6 +43,7 @@ struct SimModel
   SimRefereeParameters referee;
   SimPerceptionParameters perception;
   SimMatchParameters match;
+  int defenderNumber = 2; /**< The player number of each team's defender (DefenderPolicyProvider's, see loadDefenderNumber()). */
   std::vector<Robot> robots; /**< The first team's robots, then the second team's, each by player number. */
   std::array<Vector2f, 4> goalPosts; /**< Centres: own left, own right, opponent left, opponent right (world). */
 
@@ -59,13 +60,22 @@ struct SimModel
   float fieldDiagonal() const;
 
   /**
-   * Builds the model. Reads FieldDimensions and BallSpecification of the Default location and
-   * the .cfg files in Config/Simulation below configDirectory; throws ConfigError
+   * Builds the model. Reads FieldDimensions and BallSpecification of the Default location, the
+   * defender's number of the Default scenario (loadDefenderNumber()) and the .cfg files in
+   * Config/Simulation below configDirectory; throws ConfigError
    * ("file:line: message") on bad or missing files and std::runtime_error if the scene has no
    * robots or no ball.
    */
   static SimModel build(const SceneModel& scene, const std::string& configDirectory);
 };
+
+/**
+ * The player number of the team's defender, as DefenderPolicyProvider reads it from
+ * defenderPolicyProvider.cfg on the configuration search path of the current Global scope (the one
+ * source of the number: DefenderRole in the robots, the statistics and the trainer here); throws
+ * ConfigError if the file is missing or malformed or the number is no player number.
+ */
+int loadDefenderNumber();
 
 /** Reads one Config/Simulation file (e.g. "robot.cfg") into a streamable and checks its ranges with checkRules; throws ConfigError. */
 void loadSimParameters(Streamable& parameters, const std::string& configDirectory, const std::string& fileName, const std::function<void(ParameterRules&)>& checkRules);

@@ -90,7 +90,6 @@ namespace SimParameterRules
     rules.within("stepDuration", match.stepDuration, 1, 1000);
     rules.within("behaviorRate", match.behaviorRate, 1, 1000);
     rules.within("rewardSamplePeriod", match.rewardSamplePeriod, 1, maxDuration);
-    rules.within("defenderNumber", match.defenderNumber, 1, MAX_NUM_PLAYERS); // a player number, as the cards take it
     rules.within("firstTeamNumber", match.firstTeamNumber, 1, 255);
     rules.within("secondTeamNumber", match.secondTeamNumber, 1, 255);
     if(match.secondTeamNumber == match.firstTeamNumber)

@@ -102,7 +102,6 @@ STREAMABLE(SimMatchParameters,
   (int)(10) stepDuration, /**< The physics step, ms. */
   (int)(30) behaviorRate, /**< Behaviour frames per second. */
   (int)(500) rewardSamplePeriod, /**< The defenders' reward is sampled this often during play, ms. */
-  (int)(2) defenderNumber, /**< The player number of each team's defender (statistics). */
   (int)(1) firstTeamNumber, /**< GameController team numbers. */
   (int)(2) secondTeamNumber,
 });

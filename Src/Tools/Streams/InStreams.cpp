@@ -9,6 +9,7 @@
 #include "Platform/File.h"
 #include "Tools/Math/Constants.h"
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -230,7 +231,13 @@ InMap::Number InMap::parseNumber(const std::string& text, double& value)
 {
   if(isDecimal(text))
   {
-    errno = 0;
+    // from_chars and strtod both round correctly; from_chars is the faster (a policy has thousands of numbers per robot).
+    const char* const begin = text.c_str() + (text[0] == '+' ? 1 : 0);
+    const char* const end = text.c_str() + text.size();
+    const std::from_chars_result parsed = std::from_chars(begin, end, value);
+    if(parsed.ec == std::errc() && parsed.ptr == end)
+      return std::isfinite(value) ? Number::valid : Number::notFinite;
+    errno = 0; // out of range: as strtod has it (infinite or zero)
     value = std::strtod(text.c_str(), nullptr);
     return std::isfinite(value) ? Number::valid : Number::notFinite;
   }
@@ -285,8 +292,16 @@ void InMap::readInteger(long long& value, long long min, long long max)
   if(const SimpleMap::Value* v = literal("an integer"))
   {
     errno = 0;
-    char* end = nullptr;
-    const long long result = std::strtoll(v->text.c_str(), &end, 10);
+    const char* const text = v->text.c_str();
+    const char* end = text + v->text.size();
+    long long result = 0;
+    const std::from_chars_result parsed = std::from_chars(text, end, result); // base 10, as strtoll's below
+    if(parsed.ec != std::errc() || parsed.ptr != end)
+    {
+      char* stop = nullptr; // '+', leading blanks, out of range: strtoll decides
+      result = std::strtoll(text, &stop, 10);
+      end = stop;
+    }
     double symbolic = 0.;
     if(end != v->text.c_str() + v->text.size() || v->text.empty())
     {

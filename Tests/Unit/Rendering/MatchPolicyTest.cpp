@@ -41,7 +41,7 @@ TEST(MatchPolicyTest, ThePolicyLandsInTheTeamsDefenderOnly)
   Match match(setup, model());
   const DefenderPolicy right = constant(DefenderAction::moveRight);
   installDefenderPolicy(match, 1, right);
-  const int defender = model().robotIndex(1, model().match.defenderNumber);
+  const int defender = model().robotIndex(1, model().defenderNumber);
   for(int robot = 0; robot < match.state().robotCount; ++robot)
   {
     const std::string installed = PolicyFile::text(match.robot(robot).process().get<DefenderPolicy>("DefenderPolicy"));

@@ -13,7 +13,6 @@ MAKE_MODULE(BaselineTeamBehaviorControl, behaviorControl);
 
 MAKE_PARAMETER_RULES(BaselineTeamBehaviorControl, BaselineTeamBehaviorControlModule::Parameters, parameters, rules)
 {
-  rules.within("defenderNumber", parameters.defenderNumber, 1, MAX_NUM_PLAYERS);
   rules.nonNegative("hysteresis", parameters.hysteresis);
   rules.nonNegative("ballSeenTimeout", parameters.ballSeenTimeout);
   rules.nonNegative("unknownBallDistance", parameters.unknownBallDistance);
@@ -32,7 +31,7 @@ void BaselineTeamBehaviorControl::update(TeamBehaviorStatus& teamBehaviorStatus)
   if(active && theRobotInfo.number != 1)
   {
     fieldPlayers.push_back(theRobotInfo.number);
-    if(theRobotInfo.number != defenderNumber)
+    if(theRobotInfo.number != theDefenderRole.defenderNumber)
       candidates.push_back({theRobotInfo.number, ballDistance(theRobotPose.translation, theRobotPose * theBallModel.estimate.position, theBallModel.timeWhenLastSeen),
         previousRole == PlayerRole::ballPlayer});
   }
@@ -41,7 +40,7 @@ void BaselineTeamBehaviorControl::update(TeamBehaviorStatus& teamBehaviorStatus)
     if(teammate.isPenalized || teammate.number == 1 || teammate.number == theRobotInfo.number)
       continue;
     fieldPlayers.push_back(teammate.number);
-    if(teammate.number != defenderNumber)
+    if(teammate.number != theDefenderRole.defenderNumber)
       candidates.push_back({teammate.number, ballDistance(teammate.theRobotPose.translation, teammate.theRobotPose * teammate.theBallModel.estimate.position, teammate.theBallModel.timeWhenLastSeen),
         teammate.theTeamBehaviorStatus.role.role == PlayerRole::ballPlayer});
   }

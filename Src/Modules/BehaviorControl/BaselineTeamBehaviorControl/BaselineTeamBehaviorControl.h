@@ -5,7 +5,7 @@
  * of TeamBehaviorStatus to TeamBehaviorControl). Every robot computes the assignment of the whole
  * team from the same data (its own state and what its teammates sent), so the robots agree:
  * - player 1 is the goalkeeper;
- * - among the other field players except the defender (defenderNumber), the one closest to the
+ * - among the other field players except the defender (DefenderRole), the one closest to the
  *   ball is the ball player; the current ball player's distance counts hysteresis less, and equal
  *   distances go to the lower number;
  * - every other active field player (the defender included) is a supporter, supporter0,
@@ -17,6 +17,7 @@
 
 #pragma once
 
+#include "Representations/BehaviorControl/DefenderRole.h"
 #include "Representations/BehaviorControl/TeamBehaviorStatus.h"
 #include "Representations/Communication/RobotInfo.h"
 #include "Representations/Communication/TeamData.h"
@@ -30,6 +31,7 @@
 MODULE(BaselineTeamBehaviorControl,
 {,
   REQUIRES(BallModel),
+  REQUIRES(DefenderRole),
   REQUIRES(FrameInfo),
   REQUIRES(RobotInfo),
   REQUIRES(RobotPose),
@@ -38,7 +40,6 @@ MODULE(BaselineTeamBehaviorControl,
   PROVIDES(TeamBehaviorStatus),
   LOADS_PARAMETERS(
   {,
-    (int) defenderNumber, /**< The player number of the defender, who never plays the ball. */
     (float) hysteresis, /**< The current ball player's distance to the ball counts this much less (mm). */
     (int) ballSeenTimeout, /**< A robot's own ball estimate is used if it saw the ball this recently (ms). */
     (float) unknownBallDistance, /**< The distance of a robot that knows no ball (mm). */

@@ -56,7 +56,7 @@ TEST(HeadToHeadTest, TheLearnerPolicySitsInTheLearnerTeamsDefender)
     MatchSetup one = setup;
     one.seed = 3;
     Match match(one, model());
-    const int learner = model().robotIndex(learnerTeam, model().match.defenderNumber), other = model().robotIndex(1 - learnerTeam, model().match.defenderNumber);
+    const int learner = model().robotIndex(learnerTeam, model().defenderNumber), other = model().robotIndex(1 - learnerTeam, model().defenderNumber);
     installPolicy(match, learner, stand);
     installPolicy(match, other, baseline);
     match.run();

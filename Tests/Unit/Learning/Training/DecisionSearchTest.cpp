@@ -34,7 +34,7 @@ TEST(DecisionSearchTest, EveryDecisionInPlayingIsSearchedAndTheMatchStaysTheSame
   parameters.simulations = 3;
   Match searched(setup(), model()), plain(setup(), model());
   DecisionSearch search(searched, parameters, 2);
-  const int defender = model().robotIndex(0, model().match.defenderNumber);
+  const int defender = model().robotIndex(0, model().defenderNumber);
   unsigned lastDecision = 0;
   int decisions = 0;
   std::vector<MatchLogSearch> searches;
@@ -100,7 +100,7 @@ TEST(DecisionSearchTest, WithFullMatchEveryDecisionIsSearchedFromASnapshotAlikeO
   MCSDAParameters parameters = TrainingTestSupport::parameters();
   parameters.simulations = 2;
   parameters.backend = "fullMatch";
-  const int defender = model().robotIndex(0, model().match.defenderNumber);
+  const int defender = model().robotIndex(0, model().defenderNumber);
   auto searchFor = [&](int threads) {
     Match match(setup(), model());
     DecisionSearch search(match, parameters, threads);

@@ -71,7 +71,7 @@ namespace
   /** Checks a recorded roll-in against the trainer that recorded it (its last iteration). */
   void expectLogMatchesTheIteration(const RecordedLog& log, const MCSDATrainer& trainer, const MCSDAParameters& parameters)
   {
-    const int learner = model().robotIndex(0, model().match.defenderNumber);
+    const int learner = model().robotIndex(0, model().defenderNumber);
     ASSERT_EQ(log.searches.size(), trainer.lastStates().size());
     for(std::size_t s = 0; s < log.searches.size(); ++s)
     {

@@ -49,7 +49,7 @@ TEST(RollInTest, TheLearnerPlaysTheInstalledPolicy)
   setup.scenarios = {"MCSDA", "DirectAttack"};
   setup.startPlaying = true;
   Match match(setup, model());
-  const int learner = model().robotIndex(0, model().match.defenderNumber);
+  const int learner = model().robotIndex(0, model().defenderNumber);
   installPolicy(match, learner, constant(DefenderAction::moveRight));
   const DefenderAction& decision = match.robot(learner).process().get<DefenderAction>("DefenderAction");
   const unsigned first = decision.timeWhenDecided;
@@ -69,7 +69,7 @@ TEST(RollInTest, YieldsTStatesOfPlayWithThePerceivedFeaturesDeterministically)
   for(const RolloutStart& state : states)
   {
     EXPECT_EQ(state.world.game.state, STATE_PLAYING);
-    EXPECT_EQ(state.learner, model().robotIndex(0, model().match.defenderNumber));
+    EXPECT_EQ(state.learner, model().robotIndex(0, model().defenderNumber));
     EXPECT_LT((state.features.robot - state.world.robots[state.learner].pose.translation).norm(), 400.f) << "what it perceived is close to the truth";
   }
   for(std::size_t i = 1; i < states.size(); ++i)

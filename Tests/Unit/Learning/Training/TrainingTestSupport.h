@@ -96,7 +96,7 @@ namespace TrainingTestSupport
     RolloutStart result;
     result.world = SimWorld::initialState(m, 7);
     result.world.game.state = STATE_PLAYING;
-    result.learner = m.robotIndex(team, m.match.defenderNumber);
+    result.learner = m.robotIndex(team, m.defenderNumber);
     result.team = team;
     for(int i = 0; i < result.world.robotCount; ++i)
       result.world.robots[i].pose = Pose2f(0.f, -4000.f + 900.f * static_cast<float>(i), 3100.f); // along a sideline

@@ -105,8 +105,8 @@ TEST(BehaviorParameterRulesTest, ModuleParameterOutOfRangeIsAnErrorAtItsLine)
 {
   ModifiedConfig config;
   const std::string file = "Scenarios/Default/baselineTeamBehaviorControl.cfg";
-  const int line = config.set(file, "defenderNumber", "7");
-  EXPECT_EQ(teamBehaviorError(config.directory()), config.file(file) + ":" + std::to_string(line) + ": attribute 'defenderNumber': 7 must be within [1, 6]");
+  const int line = config.set(file, "hysteresis", "-400");
+  EXPECT_EQ(teamBehaviorError(config.directory()), config.file(file) + ":" + std::to_string(line) + ": attribute 'hysteresis': -400 must be >= 0");
 }
 
 TEST(BehaviorParameterRulesTest, RootCardAndSkillChoicesAreNamesThereAreAtTheirLines)

@@ -12,6 +12,8 @@
 #include "Unit/ModifiedConfig.h"
 #include "Unit/TemporaryFolder.h"
 #include "Representations/BehaviorControl/DefenderAction.h"
+#include "Representations/BehaviorControl/DefenderPolicy.h"
+#include "Representations/BehaviorControl/DefenderRole.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +86,38 @@ TEST(MCSDADefenderCardTest, ClearsACloseBallAndOnlyPlaysForTheDefender)
   EXPECT_EQ(other.card().rfind("MCSDADefenderCard", 0), std::string::npos) << other.card();
 }
 
+TEST(MCSDADefenderCardTest, OnlyTheDefenderHasTheRoleAndLoadsThePolicy)
+{
+  BaselineRobot defender(2, "MCSDA");
+  BaselineRobot other(4, "MCSDA");
+  defender.play();
+  other.play();
+  EXPECT_TRUE(defender.robot.get<DefenderRole>("DefenderRole").isDefender);
+  EXPECT_FALSE(other.robot.get<DefenderRole>("DefenderRole").isDefender);
+  EXPECT_EQ(other.robot.get<DefenderRole>("DefenderRole").defenderNumber, 2);
+  EXPECT_FALSE(defender.robot.get<DefenderPolicy>("DefenderPolicy").trees.empty()) << "the shipped policy";
+  EXPECT_TRUE(other.robot.get<DefenderPolicy>("DefenderPolicy").trees.empty()) << "not read where the card does not play";
+}
+
+TEST(MCSDADefenderCardTest, TheDefenderNumberMovesTheRoleTheCardAndThePolicy)
+{
+  ModifiedConfig config;
+  config.set("Scenarios/Default/defenderPolicyProvider.cfg", "defenderNumber", "4");
+  BaselineRobot four(4, "MCSDA", config.directory());
+  BaselineRobot two(2, "MCSDA", config.directory());
+  for(BaselineRobot* robot : {&four, &two})
+  {
+    robot->setPose(Pose2f(0.f, -2000.f, 0.f));
+    robot->seeBall(Vector2f(0.f, 2000.f));
+    robot->play();
+  }
+  EXPECT_EQ(four.card(), "MCSDADefenderCard/followPolicy");
+  EXPECT_FALSE(four.robot.get<DefenderPolicy>("DefenderPolicy").trees.empty());
+  EXPECT_EQ(two.card().rfind("MCSDADefenderCard", 0), std::string::npos) << two.card();
+  EXPECT_TRUE(two.robot.get<DefenderPolicy>("DefenderPolicy").trees.empty());
+  EXPECT_EQ(two.role().role, PlayerRole::ballPlayer) << "the role assignment lets player 2 play the ball now";
+}
+
 TEST(MCSDADefenderCardTest, TheScenarioIsTheDefaultDeckWithTheDefenderCardReplaced)
 {
   const std::string config = std::string(MCSDA_SOURCE_DIR) + "/Config/Scenarios/";
@@ -138,14 +172,14 @@ TEST(MCSDADefenderCardTest, ParametersOutOfRangeAreReportedAndClipped)
 {
   ModifiedConfig config;
   const std::string file = "Scenarios/Default/BehaviorControl/mcsdaDefenderCard.cfg";
-  config.set(file, "defenderNumber", "9");
+  config.set("Scenarios/Default/defenderPolicyProvider.cfg", "defenderNumber", "9");
   config.set(file, "clearDistance", "-600");
   config.set(file, "ballSeenTimeout", "-1");
   testing::internal::CaptureStderr();
   BaselineRobot defender(2, "MCSDA", config.directory());
   const std::string errors = testing::internal::GetCapturedStderr();
   EXPECT_EQ(errors,
-    "Error: MCSDADefenderCard: defenderNumber = 9 must be within [1, 6]; the card plays for no robot\n"
+    "Error: DefenderPolicyProvider: defenderNumber = 9 must be within [1, 6]; no robot is the defender\n"
     "Error: MCSDADefenderCard: clearDistance = -600 must be >= 0 mm; using 0\n"
     "Error: MCSDADefenderCard: ballSeenTimeout = -1 must be >= 0 ms; using 0\n");
   defender.setPose(Pose2f(0.f, -2000.f, 0.f));

@@ -12,7 +12,9 @@
 #include "Simulation/Match/MatchRecorder.h"
 #include "Simulation/Match/MatchReport.h"
 #include "Simulation/World/SimReferee.h"
+#include "Tools/Streams/SimpleMap.h"
 #include "Unit/Simulation/World/SimTestSupport.h"
+#include "Unit/ModifiedConfig.h"
 #include "Unit/TemporaryFolder.h"
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -165,4 +167,27 @@ TEST(MatchTest, RobotsWalkToLegalKickOffPositionsInReady)
       EXPECT_LT(std::abs(match.state().robots[i].pose.translation.y()), match.model().field.yPosLeftSideline - 200.f) << "walked in from the sideline";
     }
   }
+}
+
+TEST(MatchTest, AScenarioWithAnotherDefenderNumberIsAConfigError)
+{
+  // The statistics and the trainer take one defender number (defenderPolicyProvider.cfg of Default) for both teams.
+  ModifiedConfig config;
+  const std::string file = config.file("Scenarios/HighPress/defenderPolicyProvider.cfg");
+  std::filesystem::copy_file(config.file("Scenarios/Default/defenderPolicyProvider.cfg"), file);
+  config.set("Scenarios/HighPress/defenderPolicyProvider.cfg", "defenderNumber", "3");
+  MatchSetup setup = shortMatch(1);
+  setup.configDirectory = config.directory();
+  setup.scenarios = {"Default", "HighPress"};
+  try
+  {
+    Match match(setup);
+    FAIL() << "no error";
+  }
+  catch(const ConfigError& error)
+  {
+    EXPECT_EQ(std::string(error.what()), file + ": defenderNumber = 3 in scenario 'HighPress', but 2 in Default: the match statistics and the trainer take one defender number for every team");
+  }
+  setup.scenarios = {"Default", "Default"};
+  EXPECT_NO_THROW(Match{setup});
 }

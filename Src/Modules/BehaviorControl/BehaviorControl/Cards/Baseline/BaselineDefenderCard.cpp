@@ -1,8 +1,8 @@
 /**
  * @file BaselineDefenderCard.cpp
  *
- * This file implements the defender of the baseline teams (the robot with the player number
- * defenderNumber, while the game is playing), the classic SPL heuristic: it stands on the line
+ * This file implements the defender of the baseline teams (the team's defender, DefenderRole,
+ * while the game is playing), the classic SPL heuristic: it stands on the line
  * from the ball to the own goal centre, at a distance from the goal that is a fraction of the
  * ball's distance to it (clipped to a range), never beyond a line in front of the half-way line,
  * facing and looking at the ball. When it sees the ball in the own half within clearRadius of
@@ -12,10 +12,10 @@
  * @author mcsda
  */
 
+#include "Representations/BehaviorControl/DefenderRole.h"
 #include "Representations/BehaviorControl/FieldBall.h"
 #include "Representations/BehaviorControl/Skills.h"
 #include "Representations/Communication/GameInfo.h"
-#include "Representations/Communication/RobotInfo.h"
 #include "Representations/Communication/TeamInfo.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Modeling/RobotPose.h"
@@ -32,15 +32,14 @@ CARD(BaselineDefenderCard,
   CALLS(LookActive),
   CALLS(LookAtBall),
   CALLS(WalkToPoint),
+  REQUIRES(DefenderRole),
   REQUIRES(FieldBall),
   REQUIRES(FieldDimensions),
   REQUIRES(GameInfo),
   REQUIRES(OwnTeamInfo),
-  REQUIRES(RobotInfo),
   REQUIRES(RobotPose),
   LOADS_PARAMETERS(
   {,
-    (int) defenderNumber, /**< The player number of the defender. */
     (float) goalDistanceRatio, /**< The distance from the goal centre as a fraction of the ball's. */
     (Rangef) goalDistance, /**< The range of the distance from the goal centre (mm). */
     (float) halfWayLineMargin, /**< The defender stays this far behind the half-way line (mm). */
@@ -58,7 +57,7 @@ class BaselineDefenderCard : public BaselineDefenderCardBase
 {
   bool preconditions() const override
   {
-    return theRobotInfo.number == defenderNumber && theGameInfo.state == STATE_PLAYING;
+    return theDefenderRole.isDefender && theGameInfo.state == STATE_PLAYING;
   }
 
   bool postconditions() const override
@@ -145,7 +144,6 @@ MAKE_CARD(BaselineDefenderCard);
 
 MAKE_PARAMETER_RULES(BaselineDefenderCard, BaselineDefenderCardCard::Parameters, parameters, rules)
 {
-  rules.within("defenderNumber", parameters.defenderNumber, 1, MAX_NUM_PLAYERS);
   rules.within("goalDistanceRatio", parameters.goalDistanceRatio, 0, 1);
   rules.nonNegative("goalDistance.min", parameters.goalDistance.min);
   rules.atLeast("goalDistance.max", parameters.goalDistance.max, parameters.goalDistance.min);

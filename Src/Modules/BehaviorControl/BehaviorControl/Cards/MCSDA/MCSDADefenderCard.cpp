@@ -1,8 +1,8 @@
 /**
  * @file MCSDADefenderCard.cpp
  *
- * This file implements the MCSDA defender (Riccio, Capobianco, Nardi, RoboCup 2016): the robot
- * with the player number defenderNumber, while the game is playing, executes the action that
+ * This file implements the MCSDA defender (Riccio, Capobianco, Nardi, RoboCup 2016): the team's
+ * defender (DefenderRole), while the game is playing, executes the action that
  * its learned policy chose for the current decision period (DefenderAction), walking as
  * DefenderMotion says (along the field axes: moveUp towards the opponent goal, moveDown, moveLeft,
  * moveRight, or standing; always turning to face and look at the ball, never walking out of the
@@ -10,7 +10,7 @@
  * it sees the ball within clearDistance (in the own half, if clearOnlyInOwnHalf), it goes to the
  * ball and kicks it towards the opponent goal; it returns to the policy when the ball is farther
  * by clearHysteresis or after the kick. It replaces the defender card in the normalPlay deck.
- * B-Human 2021 assigns no roles, so the defender is chosen by player number (as
+ * B-Human 2021 assigns no roles, so the defender is chosen by player number (DefenderRole, as
  * RobotInfo::isGoalkeeper() does for the keeper); the activity it reports is a parameter, so that
  * the same file fits trees with and without a defender activity.
  *
@@ -18,10 +18,10 @@
  */
 
 #include "Representations/BehaviorControl/DefenderAction.h"
+#include "Representations/BehaviorControl/DefenderRole.h"
 #include "Representations/BehaviorControl/FieldBall.h"
 #include "Representations/BehaviorControl/Skills.h"
 #include "Representations/Communication/GameInfo.h"
-#include "Representations/Communication/RobotInfo.h"
 #include "Representations/Configuration/FieldDimensions.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Tools/BehaviorControl/Framework/Card/Card.h"
@@ -40,14 +40,13 @@ CARD(MCSDADefenderCard,
   CALLS(Stand),
   CALLS(WalkAtRelativeSpeed),
   REQUIRES(DefenderAction),
+  REQUIRES(DefenderRole),
   REQUIRES(FieldBall),
   REQUIRES(FieldDimensions),
   REQUIRES(GameInfo),
-  REQUIRES(RobotInfo),
   REQUIRES(RobotPose),
   LOADS_PARAMETERS(
   {,
-    (int) defenderNumber, /**< The player number of the defender. */
     (BehaviorStatus::Activity) activity, /**< What the card reports as the robot's activity. */
     (DefenderMotionParameters) motion, /**< How the actions are walked (also the trainer's). */
     (float) clearDistance, /**< A ball seen closer than this is cleared (mm). */
@@ -63,8 +62,7 @@ class MCSDADefenderCard : public MCSDADefenderCardBase
 public:
   /**
    * Bad motion parameters are reported once; the card then stands instead of walking with them.
-   * A negative clearDistance, clearHysteresis or ballSeenTimeout is reported and becomes 0; a
-   * defenderNumber that is no player number is reported (the card then plays for no robot).
+   * A negative clearDistance, clearHysteresis or ballSeenTimeout is reported and becomes 0.
    */
   MCSDADefenderCard()
   {
@@ -73,8 +71,6 @@ public:
       OUTPUT_ERROR("MCSDADefenderCard: motion." << problem.attribute << " = " << problem.value << " must be " << problem.rule << "; the defender stands");
       motionValid = false;
     }
-    if(defenderNumber < 1 || defenderNumber > MAX_NUM_PLAYERS)
-      OUTPUT_ERROR("MCSDADefenderCard: defenderNumber = " << defenderNumber << " must be within [1, " << MAX_NUM_PLAYERS << "]; the card plays for no robot");
     ClippedParameter::clip("MCSDADefenderCard", "clearDistance", clearDistance, " mm", decltype(clearDistance)(0));
     ClippedParameter::clip("MCSDADefenderCard", "clearHysteresis", clearHysteresis, " mm", decltype(clearHysteresis)(0));
     ClippedParameter::clip("MCSDADefenderCard", "ballSeenTimeout", ballSeenTimeout, " ms", decltype(ballSeenTimeout)(0));
@@ -85,7 +81,7 @@ private:
 
   bool preconditions() const override
   {
-    return theRobotInfo.number == defenderNumber && theGameInfo.state == STATE_PLAYING;
+    return theDefenderRole.isDefender && theGameInfo.state == STATE_PLAYING;
   }
 
   bool postconditions() const override
