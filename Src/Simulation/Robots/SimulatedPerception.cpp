@@ -5,12 +5,16 @@
 #include "SimulatedPerception.h"
 #include "Simulation/World/SimPhysics.h"
 #include "Tools/Math/BHMath.h"
-#include "Tools/Math/PoseTransform.h"
 #include <algorithm>
 #include <bitset>
 #include <cmath>
 
 bool SimulatedPerception::canSee(const SimModel& model, const WorldState& state, const Vector2f& ball) const
+{
+  return canSee(model, state, ball, PoseTransform::inverseOf(state.robots[robot].pose));
+}
+
+bool SimulatedPerception::canSee(const SimModel& model, const WorldState& state, const Vector2f& ball, const PoseTransform& toRobot) const
 {
   const SimRobotState& self = state.robots[robot];
   if(self.phase == SimRobotState::offField)
@@ -19,7 +23,7 @@ bool SimulatedPerception::canSee(const SimModel& model, const WorldState& state,
     return true;
   if(self.phase == SimRobotState::fallen)
     return false;
-  const Vector2f relative = self.pose.inverse() * ball;
+  const Vector2f relative = toRobot * ball;
   const float distance = relative.norm();
   if(distance > model.perception.ballMaxDistance)
     return false;
@@ -69,15 +73,16 @@ void SimulatedPerception::update(const SimModel& model, const WorldState& state,
   robotPose.covariance = Matrix3f::Identity() * (oracle ? 1.f : sqr(model.perception.poseNoise));
   robotPose.timestampLastJump = 0;
   robotPose.onRead(); // inversePose
-  updateBall(model, state, oracle ? state.ball : delayedBall, ballModel);
-  updateObstacles(model, state, obstacleModel);
+  const PoseTransform toRobot = PoseTransform::inverseOf(self.pose); // one sine and cosine for the ball and every robot seen
+  updateBall(model, state, oracle ? state.ball : delayedBall, toRobot, ballModel);
+  updateObstacles(model, state, toRobot, obstacleModel);
 }
 
-void SimulatedPerception::updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, BallModel& ballModel)
+void SimulatedPerception::updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, const PoseTransform& toRobot, BallModel& ballModel)
 {
   const SimRobotState& self = state.robots[robot];
   const SimPerceptionParameters& p = model.perception;
-  const bool seen = canSee(model, state, ball.position);
+  const bool seen = canSee(model, state, ball.position, toRobot);
   seenHistory = ((seenHistory << 1) | (seen ? 1u : 0u)) & 0x3ffu;
   if(seen)
   {
@@ -88,25 +93,25 @@ void SimulatedPerception::updateBall(const SimModel& model, const WorldState& st
     estimateTime = state.time;
     hasEstimate = true;
     ballModel.timeWhenLastSeen = state.time;
-    ballModel.lastPerception = self.pose.inverse() * estimatePosition;
+    ballModel.lastPerception = toRobot * estimatePosition;
   }
   else if(hasEstimate)
   {
     // Not seen: the estimate rolls on as B-Human's ball model predicts it.
     SimPhysics::roll(model, estimatePosition, estimateVelocity, static_cast<float>(state.time - estimateTime) / 1000.f);
     estimateTime = state.time;
-    if(canSee(model, state, estimatePosition) && state.time > ballModel.timeWhenLastSeen + 200)
+    if(canSee(model, state, estimatePosition, toRobot) && state.time > ballModel.timeWhenLastSeen + 200)
       ballModel.timeWhenDisappeared = state.time;
   }
   if(!hasEstimate)
     return;
-  ballModel.estimate.position = self.pose.inverse() * estimatePosition;
+  ballModel.estimate.position = toRobot * estimatePosition;
   ballModel.estimate.velocity = estimateVelocity.rotated(-self.pose.rotation);
   ballModel.estimate.radius = model.ballRadius;
   ballModel.seenPercentage = static_cast<unsigned char>(std::bitset<10>(seenHistory).count() * 10);
 }
 
-void SimulatedPerception::updateObstacles(const SimModel& model, const WorldState& state, ObstacleModel& obstacleModel)
+void SimulatedPerception::updateObstacles(const SimModel& model, const WorldState& state, const PoseTransform& toRobot, ObstacleModel& obstacleModel)
 {
   const SimRobotState& self = state.robots[robot];
   const SimPerceptionParameters& p = model.perception;
@@ -114,7 +119,6 @@ void SimulatedPerception::updateObstacles(const SimModel& model, const WorldStat
   if(self.phase == SimRobotState::offField)
     return;
   const int team = model.robots[robot].team;
-  const PoseTransform toRobot(self.pose.inverse()); // one sine and cosine for every robot seen
   for(int i = 0; i < state.robotCount; ++i)
   {
     const SimRobotState& other = state.robots[i];

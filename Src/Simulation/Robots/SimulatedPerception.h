@@ -18,6 +18,7 @@
 #include "Representations/Modeling/ObstacleModel.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Simulation/World/SimModel.h"
+#include "Tools/Math/PoseTransform.h"
 #include "Simulation/World/WorldState.h"
 #include <array>
 
@@ -39,8 +40,10 @@ public:
   bool canSee(const SimModel& model, const WorldState& state, const Vector2f& ball) const;
 
 private:
-  void updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, BallModel& ballModel);
-  void updateObstacles(const SimModel& model, const WorldState& state, ObstacleModel& obstacleModel);
+  /** toRobot: the inverse of the robot's true pose (world to robot frame). */
+  void updateBall(const SimModel& model, const WorldState& state, const SimBallState& ball, const PoseTransform& toRobot, BallModel& ballModel);
+  void updateObstacles(const SimModel& model, const WorldState& state, const PoseTransform& toRobot, ObstacleModel& obstacleModel);
+  bool canSee(const SimModel& model, const WorldState& state, const Vector2f& ball, const PoseTransform& toRobot) const;
 
   /** Moves a correlated error one frame on: e = a e + sqrt(1 - a^2) sigma n, a = exp(-frame's seconds / time constant). */
   float correlated(float error, float sigma);
