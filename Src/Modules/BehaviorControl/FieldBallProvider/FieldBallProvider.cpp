@@ -5,6 +5,7 @@
  */
 
 #include "FieldBallProvider.h"
+#include "Tools/Math/PoseTransform.h"
 #include <cfloat>
 
 MAKE_MODULE(FieldBallProvider, behaviorControl);
@@ -33,24 +34,25 @@ void FieldBallProvider::update(FieldBall& fieldBall)
 {
   const Vector2f& position = theBallModel.estimate.position;
   const Vector2f& velocity = theBallModel.estimate.velocity;
+  const PoseTransform toField(theRobotPose), toRobot(theRobotPose.inversePose); // one sine and cosine each for all points
   fieldBall.positionRelative = position;
-  fieldBall.positionOnField = theRobotPose * position;
+  fieldBall.positionOnField = toField * position;
   fieldBall.endPositionRelative = endPosition(position, velocity);
-  fieldBall.endPositionOnField = theRobotPose * fieldBall.endPositionRelative;
+  fieldBall.endPositionOnField = toField * fieldBall.endPositionRelative;
   fieldBall.positionOnFieldClipped = fieldBall.positionOnField;
   theFieldDimensions.clipToField(fieldBall.positionOnFieldClipped);
-  fieldBall.positionRelativeClipped = theRobotPose.inversePose * fieldBall.positionOnFieldClipped;
+  fieldBall.positionRelativeClipped = toRobot * fieldBall.positionOnFieldClipped;
 
   fieldBall.teamPositionOnField = theTeamBallModel.position;
-  fieldBall.teamPositionRelative = theRobotPose.inversePose * theTeamBallModel.position;
+  fieldBall.teamPositionRelative = toRobot * theTeamBallModel.position;
   fieldBall.teamEndPositionOnField = endPosition(theTeamBallModel.position, theTeamBallModel.velocity);
-  fieldBall.teamEndPositionRelative = theRobotPose.inversePose * fieldBall.teamEndPositionOnField;
+  fieldBall.teamEndPositionRelative = toRobot * fieldBall.teamEndPositionOnField;
 
   fieldBall.timeSinceBallWasSeen = theFrameInfo.getTimeSince(theBallModel.timeWhenLastSeen);
   fieldBall.timeSinceBallDisappeared = theFrameInfo.getTimeSince(theBallModel.timeWhenDisappeared);
   fieldBall.timeSinceTeamBallWasValid = theFrameInfo.getTimeSince(theTeamBallModel.timeWhenLastValid);
 
-  const Vector2f velocityOnField = Vector2f(velocity).rotate(theRobotPose.rotation);
+  const Vector2f velocityOnField = toField.rotate(velocity);
   fieldBall.isRollingTowardsOpponentGoal = rollsIntoGoal(fieldBall.positionOnField, velocityOnField, theFieldDimensions.xPosOpponentGroundLine);
   fieldBall.isRollingTowardsOwnGoal = rollsIntoGoal(fieldBall.positionOnField, velocityOnField, theFieldDimensions.xPosOwnGroundLine);
 
