@@ -7,6 +7,7 @@
 #include "Platform/File.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
 #include "Tools/Global.h"
+#include "Tools/Math/PoseTransform.h"
 #include "Tools/Streams/SimpleMap.h"
 #include <algorithm>
 #include <chrono>
@@ -41,12 +42,12 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
         "', but " + std::to_string(model.defenderNumber) + " in Default: the match statistics and the trainer take one defender number for every team");
   }
   robotProcess = std::make_unique<RobotProcess>(settings, configDirectory);
-  odometryOrigin = robot.startPose;
+  fromOdometryOrigin = robot.startPose.inverse();
   bindRepresentations();
 }
 
 SimulatedRobot::SimulatedRobot(const SimulatedRobot& other) : index(other.index), robotProcess(std::make_unique<RobotProcess>(*other.robotProcess)), perception(other.perception), gameController(other.gameController),
-                                                              frameSeconds(other.frameSeconds), odometryOrigin(other.odometryOrigin)
+                                                              frameSeconds(other.frameSeconds), fromOdometryOrigin(other.fromOdometryOrigin)
 {
   bindRepresentations();
 }
@@ -88,7 +89,7 @@ void SimulatedRobot::think(const SimModel& model, WorldState& state, const SimBa
   gameController.update(model, state, *theGameInfo, *theOwnTeamInfo, *theOpponentTeamInfo, *theRobotInfo, *theExtendedGameInfo, *theFrameInfo, *theMotionInfo);
   perception.update(model, state, delayedBall, *theRobotPose, *theBallModel, *theObstacleModel);
   // The walk's odometry is taken as exact: the robot's true motion since the start.
-  static_cast<Pose2f&>(*theOdometryData) = odometryOrigin.inverse() * self.pose;
+  static_cast<Pose2f&>(*theOdometryData) = fromOdometryOrigin * self.pose;
   communication.receive(index, *theTeamData);
   updateTeamBall(state.time);
   const Clock::time_point inputsDone = profile ? Clock::now() : Clock::time_point();
@@ -156,8 +157,9 @@ void SimulatedRobot::updateTeamBall(unsigned now)
   teamBall.isValid = best != nullptr;
   if(!best)
     return;
-  teamBall.position = *pose * best->estimate.position;
-  teamBall.velocity = best->estimate.velocity.rotated(pose->rotation);
+  const PoseTransform toField(*pose);
+  teamBall.position = toField * best->estimate.position;
+  teamBall.velocity = toField.rotate(best->estimate.velocity);
   teamBall.timeWhenLastValid = now;
   teamBall.timeWhenLastSeen = best->timeWhenLastSeen;
   teamBall.contributors = own ? TeamBallModel::onlyMe : TeamBallModel::oneOther;

@@ -76,7 +76,7 @@ private:
   SimulatedPerception perception;
   SimulatedGameController gameController;
   float frameSeconds;
-  Pose2f odometryOrigin; /**< The start pose: odometry is the motion since then. */
+  Pose2f fromOdometryOrigin; /**< The inverse of the start pose: odometry is the motion since then. */
 
   // Inputs, written every frame.
   FrameInfo* theFrameInfo;
