@@ -36,8 +36,10 @@ class ArmObstacleAvoidanceImpl : public ArmObstacleAvoidanceImplBase
 {
   void execute(const ArmObstacleAvoidance&) override
   {
-    setRequest(Arms::left);
-    setRequest(Arms::right);
+    bool onSide[Arms::numOfArms];
+    obstaclesOnSides(onSide); // one pass over the obstacles for both arms
+    setRequest(Arms::left, onSide[Arms::left]);
+    setRequest(Arms::right, onSide[Arms::right]);
   }
 
   void reset(const ArmObstacleAvoidance&) override
@@ -48,7 +50,9 @@ class ArmObstacleAvoidanceImpl : public ArmObstacleAvoidanceImplBase
 
   void execute(const ArmObstacleAvoidanceSingleArm& p) override
   {
-    setRequest(p.arm);
+    bool onSide[Arms::numOfArms];
+    obstaclesOnSides(onSide);
+    setRequest(p.arm, onSide[p.arm]);
   }
 
   void reset(const ArmObstacleAvoidanceSingleArm& p) override
@@ -63,11 +67,12 @@ class ArmObstacleAvoidanceImpl : public ArmObstacleAvoidanceImplBase
     return theMotionInfo.executedPhase != MotionPhase::fall && theMotionInfo.executedPhase != MotionPhase::getUp;
   }
 
-  void setRequest(Arms::Arm arm)
+  /** obstacleOnSide: whether the robot walks and an obstacle is close on the side of the arm (obstaclesOnSides()). */
+  void setRequest(Arms::Arm arm, bool obstacleOnSide)
   {
     if(!isUpright())
       timeWhenShouldBeBack[arm] = 0;
-    else if(obstacleOnSide(arm) && theFrameInfo.getTimeSince(timeWhenActionEnded[arm]) >= deadTime)
+    else if(obstacleOnSide && theFrameInfo.getTimeSince(timeWhenActionEnded[arm]) >= deadTime)
       timeWhenShouldBeBack[arm] = theFrameInfo.time;
     else if(!theMotionRequest.isWalking())
       timeWhenShouldBeBack[arm] = 0;
@@ -81,19 +86,21 @@ class ArmObstacleAvoidanceImpl : public ArmObstacleAvoidanceImplBase
       timeWhenActionEnded[arm] = theFrameInfo.time;
   }
 
-  /** Whether the robot walks and an obstacle is close on the side of the arm. */
-  bool obstacleOnSide(Arms::Arm arm) const
+  /** For each arm, whether the robot walks and an obstacle (its left edge, centre or right edge) is close on the arm's side. */
+  void obstaclesOnSides(bool (&onSide)[Arms::numOfArms]) const
   {
+    onSide[Arms::left] = onSide[Arms::right] = false;
     if(theMotionInfo.executedPhase != MotionPhase::walk)
-      return false;
-    const float sign = arm == Arms::left ? 1.f : -1.f;
-    const auto isClose = [&](const Vector2f& point) {
-      return point.squaredNorm() < sqr(distance) && sign * point.angle() > pi_8;
-    };
+      return;
+    const float range = sqr(distance);
     for(const Obstacle& obstacle : theObstacleModel.obstacles)
-      if(isClose(obstacle.left) || isClose(obstacle.center) || isClose(obstacle.right))
-        return true;
-    return false;
+      for(const Vector2f* point : {&obstacle.left, &obstacle.center, &obstacle.right})
+        if(point->squaredNorm() < range)
+        {
+          const float angle = point->angle();
+          onSide[Arms::left] = onSide[Arms::left] || angle > pi_8;
+          onSide[Arms::right] = onSide[Arms::right] || -angle > pi_8;
+        }
   }
 
   unsigned timeWhenShouldBeBack[Arms::numOfArms] = {0, 0}; /**< When an obstacle last required the arm to go back. */
