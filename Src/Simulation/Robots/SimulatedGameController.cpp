@@ -20,6 +20,14 @@ namespace
 
 SimulatedGameController::SimulatedGameController(const SimModel& model, int robot) : robot(robot)
 {
+  for(auto& team : robotOfPlayer)
+    team.fill(-1);
+  for(int i = 0; i < static_cast<int>(model.robots.size()); ++i)
+  {
+    const int number = model.robots[i].number;
+    if(number >= 1 && number <= MAX_NUM_PLAYERS)
+      robotOfPlayer[model.robots[i].team][number - 1] = i; // a later robot of the same number wins, as it would in the list
+  }
   for(int team = 0; team < 2; ++team)
   {
     colors[team] = TEAM_BLUE;
@@ -37,19 +45,19 @@ void SimulatedGameController::fillTeam(const SimModel& model, const WorldState& 
   teamInfo.teamNumber = static_cast<std::uint8_t>(teamNumber(model, team));
   teamInfo.score = static_cast<std::uint8_t>(std::clamp(state.game.score[team], 0, 255));
   teamInfo.teamColor = colors[team];
-  for(RoboCup::RobotInfo& player : teamInfo.players)
-    player = RoboCup::RobotInfo{PENALTY_NONE, 0};
-  for(int i = 0; i < state.robotCount; ++i)
-    if(model.robots[i].team == team)
+  for(int slot = 0; slot < MAX_NUM_PLAYERS; ++slot)
+  {
+    RoboCup::RobotInfo& player = teamInfo.players[slot];
+    const int i = robotOfPlayer[team][slot];
+    if(i < 0 || i >= state.robotCount)
     {
-      const int number = model.robots[i].number;
-      if(number < 1 || number > MAX_NUM_PLAYERS)
-        continue;
-      const SimRobotState& robot = state.robots[i];
-      RoboCup::RobotInfo& player = teamInfo.players[number - 1];
-      player.penalty = robot.penalty;
-      player.secsTillUnpenalised = static_cast<std::uint8_t>(robot.penalty == PENALTY_NONE || robot.penaltyEnd <= state.time ? 0 : std::min(255u, (robot.penaltyEnd - state.time + 999) / 1000));
+      player = RoboCup::RobotInfo{PENALTY_NONE, 0};
+      continue;
     }
+    const SimRobotState& robot = state.robots[i];
+    player.penalty = robot.penalty;
+    player.secsTillUnpenalised = static_cast<std::uint8_t>(robot.penalty == PENALTY_NONE || robot.penaltyEnd <= state.time ? 0 : std::min(255u, (robot.penaltyEnd - state.time + 999) / 1000));
+  }
 }
 
 void SimulatedGameController::update(const SimModel& model, const WorldState& state, GameInfo& gameInfo, OwnTeamInfo& ownTeamInfo,

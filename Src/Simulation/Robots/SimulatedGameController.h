@@ -16,6 +16,8 @@
 #include "Representations/MotionControl/MotionInfo.h"
 #include "Simulation/World/SimModel.h"
 #include "Simulation/World/WorldState.h"
+#include "Tools/Communication/RoboCupGameControlData.h"
+#include <array>
 
 class SimulatedGameController
 {
@@ -37,6 +39,7 @@ private:
 
   int robot;
   std::uint8_t colors[2]; /**< Each team's GameController colour (TEAM_BLUE, ...). */
+  std::array<std::array<int, MAX_NUM_PLAYERS>, 2> robotOfPlayer; /**< [team][number - 1]: the model's robot index, -1 if none. */
   bool penalizedLastFrame = false;
   bool everPenalized = false;
   unsigned timeWhenLastPenaltyEnded = 0;
