@@ -18,7 +18,7 @@ namespace
   }
 }
 
-SimulatedGameController::SimulatedGameController(const SimModel& model, int robot) : robot(robot)
+SimulatedGameController::SimulatedGameController(const SimModel& model, int robot) : robot(robot), ownTeamSize(model.teamSize(model.robots[robot].team))
 {
   for(auto& team : robotOfPlayer)
     team.fill(-1);
@@ -68,7 +68,7 @@ void SimulatedGameController::update(const SimModel& model, const WorldState& st
   frameInfo.time = state.time;
 
   gameInfo.packetNumber = static_cast<std::uint8_t>(state.time / 500);
-  gameInfo.playersPerTeam = static_cast<std::uint8_t>(model.teamSize(team));
+  gameInfo.playersPerTeam = static_cast<std::uint8_t>(ownTeamSize);
   gameInfo.competitionPhase = COMPETITION_PHASE_ROUNDROBIN;
   gameInfo.competitionType = COMPETITION_TYPE_NORMAL;
   gameInfo.gamePhase = GAME_PHASE_NORMAL;

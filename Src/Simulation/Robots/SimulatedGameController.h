@@ -40,6 +40,7 @@ private:
   int robot;
   std::uint8_t colors[2]; /**< Each team's GameController colour (TEAM_BLUE, ...). */
   std::array<std::array<int, MAX_NUM_PLAYERS>, 2> robotOfPlayer; /**< [team][number - 1]: the model's robot index, -1 if none. */
+  int ownTeamSize; /**< The robots of this robot's team (GameInfo::playersPerTeam). */
   bool penalizedLastFrame = false;
   bool everPenalized = false;
   unsigned timeWhenLastPenaltyEnded = 0;
