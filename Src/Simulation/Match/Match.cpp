@@ -3,6 +3,10 @@
  */
 
 #include "Match.h"
+#include "Platform/File.h"
+#include "Tools/Global.h"
+#include "Tools/Settings.h"
+#include "Tools/Streams/SimpleMap.h"
 #include "Simulation/Scene/SceneLoader.h"
 #include "Simulation/World/RandomStreams.h"
 #include "Simulation/World/SimReferee.h"
@@ -33,6 +37,21 @@ Match::Match(const Match& other) : matchSetup(other.matchSetup), sharedModel(oth
     robots.push_back(std::make_unique<SimulatedRobot>(*robot));
 }
 
+namespace
+{
+  /** The statistics and the trainer take the Default scenario's defender (SimModel::defenderNumber): a team's scenario may not name another. */
+  void checkDefenderNumber(const SimModel& model, const std::string& configDirectory, const std::string& scenario)
+  {
+    Settings settings;
+    settings.scenario = scenario;
+    Global::Scope scope(settings, configDirectory);
+    const int defenderNumber = loadDefenderNumber();
+    if(defenderNumber != model.defenderNumber)
+      throw ConfigError(File::findConfigFile("defenderPolicyProvider.cfg") + ": defenderNumber = " + std::to_string(defenderNumber) + " in scenario '" + scenario +
+        "', but " + std::to_string(model.defenderNumber) + " in Default: the match statistics and the trainer take one defender number for every team");
+  }
+}
+
 void Match::init(SimModel model)
 {
   if(matchSetup.halfDuration >= 0)
@@ -43,6 +62,9 @@ void Match::init(SimModel model)
     if(model.teamSize(team) > MAX_NUM_PLAYERS)
       throw std::runtime_error("team " + std::to_string(team + 1) + " has " + std::to_string(model.teamSize(team)) + " robots; the B-Human 2021 GameController data allows " +
         std::to_string(MAX_NUM_PLAYERS));
+  for(int team = 0; team < 2; ++team)
+    if(team == 0 || matchSetup.scenarios[1] != matchSetup.scenarios[0])
+      checkDefenderNumber(model, matchSetup.configDirectory, matchSetup.scenarios[team]);
   sharedModel = std::make_shared<const SimModel>(std::move(model));
   const SimModel& simModel = *sharedModel;
   stats = MatchStatistics(simModel);

@@ -4,11 +4,8 @@
 
 #include "SimulatedRobot.h"
 #include "MotionRequestTranslator.h"
-#include "Platform/File.h"
 #include "Tools/Communication/RoboCupGameControlData.h"
-#include "Tools/Global.h"
 #include "Tools/Math/PoseTransform.h"
-#include "Tools/Streams/SimpleMap.h"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,14 +30,6 @@ SimulatedRobot::SimulatedRobot(const SimModel& model, int index, const std::stri
   settings.teamColor = settingsColor(robot.teamColor, robot.team);
   settings.playerNumber = robot.number;
   settings.scenario = scenario;
-  {
-    // The statistics and the trainer take the Default scenario's defender (SimModel::defenderNumber): a scenario may not name another.
-    Global::Scope scope(settings, configDirectory);
-    const int defenderNumber = loadDefenderNumber();
-    if(defenderNumber != model.defenderNumber)
-      throw ConfigError(File::findConfigFile("defenderPolicyProvider.cfg") + ": defenderNumber = " + std::to_string(defenderNumber) + " in scenario '" + scenario +
-        "', but " + std::to_string(model.defenderNumber) + " in Default: the match statistics and the trainer take one defender number for every team");
-  }
   robotProcess = std::make_unique<RobotProcess>(settings, configDirectory);
   fromOdometryOrigin = robot.startPose.inverse();
   bindRepresentations();

@@ -235,10 +235,8 @@ InMap::Number InMap::parseNumber(const std::string& text, double& value)
     const char* const begin = text.c_str() + (text[0] == '+' ? 1 : 0);
     const char* const end = text.c_str() + text.size();
     const std::from_chars_result parsed = std::from_chars(begin, end, value);
-    if(parsed.ec == std::errc() && parsed.ptr == end)
-      return std::isfinite(value) ? Number::valid : Number::notFinite;
-    errno = 0; // out of range: as strtod has it (infinite or zero)
-    value = std::strtod(text.c_str(), nullptr);
+    if(parsed.ec != std::errc() || parsed.ptr != end)
+      value = std::strtod(text.c_str(), nullptr); // out of range: as strtod has it (infinite or zero)
     return std::isfinite(value) ? Number::valid : Number::notFinite;
   }
   if(resolveSymbol(text, value))
